@@ -1,0 +1,73 @@
+// Shared helpers for the page tests: open the app, wait for Python, read the test hooks.
+import { expect, type Page } from "@playwright/test";
+
+export type Vec3 = [number, number, number];
+export interface Scene {
+  v1: Vec3;
+  v2: Vec3;
+  v3: Vec3;
+  P: Vec3;
+  r: Vec3;
+}
+
+export const hashOf = (s: Partial<Scene>): string =>
+  "#" +
+  Object.entries(s)
+    .map(([k, v]) => `${k}=${(v as Vec3).join(",")}`)
+    .join("&");
+
+export async function openApp(page: Page, hash = ""): Promise<void> {
+  const errors: string[] = [];
+  page.on("pageerror", (err) => errors.push(String(err)));
+  await page.goto(`./${hash}`);
+  await expect(page.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
+  // Every test ends by checking no uncaught error reached the page.
+  (page as Page & { __errors?: string[] }).__errors = errors;
+}
+
+export const pageErrors = (page: Page): string[] => (page as Page & { __errors?: string[] }).__errors ?? [];
+
+/** The scene the store holds right now. */
+export const currentScene = (page: Page): Promise<Scene> =>
+  page.evaluate(() => (window as unknown as { __raytri: { store: { scene: { value: Scene } } } }).__raytri.store.scene.value);
+
+/** Waits until the panels show Python's answer for the current scene, then returns it. */
+export async function settledScene(page: Page): Promise<Scene> {
+  const verdict = page.getByTestId("verdict");
+  await expect(verdict).toHaveAttribute("data-current", "true");
+  const scene = await currentScene(page);
+  expect(JSON.parse((await verdict.getAttribute("data-scene")) ?? "null")).toEqual(scene);
+  return scene;
+}
+
+/** A hook's data-value, parsed; −0 reads as 0 (numpy writes −0.0 for negated zeros). */
+export async function value(page: Page, testid: string): Promise<unknown> {
+  const raw = await page.getByTestId(testid).getAttribute("data-value");
+  if (raw === null || raw === "") return null;
+  return JSON.parse(raw, (_key, x: unknown) => (typeof x === "number" && x === 0 ? 0 : x));
+}
+
+export async function numbers(page: Page): Promise<{ alpha: number; u: number; v: number }> {
+  return {
+    alpha: (await value(page, "alpha")) as number,
+    u: (await value(page, "u")) as number,
+    v: (await value(page, "v")) as number,
+  };
+}
+
+/** An independent answer for the test's expectations: Cramer's rule in plain JS. */
+export function cramer(s: Scene): { alpha: number; u: number; v: number } {
+  const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const e12 = sub(s.v2, s.v1);
+  const e13 = sub(s.v3, s.v1);
+  const rhs = sub(s.P, s.v1);
+  const negR: Vec3 = [-s.r[0], -s.r[1], -s.r[2]];
+  const det3 = (a: Vec3, b: Vec3, c: Vec3) =>
+    a[0] * (b[1] * c[2] - b[2] * c[1]) - b[0] * (a[1] * c[2] - a[2] * c[1]) + c[0] * (a[1] * b[2] - a[2] * b[1]);
+  const d = det3(negR, e12, e13);
+  return { alpha: det3(rhs, e12, e13) / d, u: det3(negR, rhs, e13) / d, v: det3(negR, e12, rhs) / d };
+}
+
+export function expectClose(actual: number, expected: number, tol = 1e-9): void {
+  expect(Math.abs(actual - expected)).toBeLessThanOrEqual(tol * Math.max(1, Math.abs(expected)));
+}

@@ -1,0 +1,63 @@
+import { describe, expect, it } from "vitest";
+import { parseHash, sceneToHash } from "../../web/src/state/hash";
+import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
+
+const scene: Scene = { v1: [1, 2, 3], v2: [-1.5, 0, 2.5e-3], v3: [0, 0, 1e21], P: [0.1, 0.2, 0.3], r: [0, 0, -1] };
+
+describe("parseHash", () => {
+  it("reads every handle, in any form Number() reads", () => {
+    const parsed = parseHash("#v1=1,2,3&v2=-1.5,0,2.5e-3&v3=0,0x0,1e21&P=.1,0.2,0.3&r=0,0,-1");
+    expect(parsed.scene).toEqual(scene);
+    expect(parsed.problems).toEqual([]);
+  });
+
+  it("round-trips through sceneToHash exactly", () => {
+    const awkward: Scene = { ...scene, P: [0.1 + 0.2, -1 / 3, 5e-324] };
+    expect(parseHash(sceneToHash(awkward)).scene).toEqual(awkward);
+  });
+
+  it("reads a hand-typed exponent with + and percent-escapes", () => {
+    expect(parseHash("#P=2.5e+3,1e%2B2,%2D1").scene.P).toEqual([2500, 100, -1]);
+    expect(parseHash("#P=1%,0,0").problems[0]).toContain("“1%” is not a finite number");
+  });
+
+  it("uses the defaults for missing values, without complaint", () => {
+    expect(parseHash("")).toMatchObject({ scene: DEFAULT_SCENE, problems: [] });
+    expect(parseHash("#P=1,1,1").scene).toEqual({ ...DEFAULT_SCENE, P: [1, 1, 1] });
+  });
+
+  it.each([
+    ["v1=1,2", "v1 needs 3 numbers separated by commas, got 2"],
+    ["v2=1,2,3,4", "v2 needs 3 numbers separated by commas, got 4"],
+    ["v3=1,NaN,3", "v3 “NaN” is not a finite number"],
+    ["P=Infinity,0,0", "P “Infinity” is not a finite number"],
+    ["P=1e400,0,0", "P “1e400” is not a finite number"],
+    ["r=1,,3", "r “” is not a finite number"],
+    ["r=", "r needs 3 numbers separated by commas, got 1"],
+    ["v1=<b>x</b>,0,0", "v1 “<b>x</b>” is not a finite number"],
+    ["r=0,0,0", "r = (0, 0, 0) is no direction"],
+  ])("replaces %s by the default and says why", (hash, message) => {
+    const parsed = parseHash(`#${hash}`);
+    expect(parsed.scene).toEqual(DEFAULT_SCENE);
+    expect(parsed.problems).toHaveLength(1);
+    expect(parsed.problems[0]).toContain(message);
+    expect(parsed.problems[0]).toContain("using the default");
+  });
+
+  it("keeps the good values when one is bad", () => {
+    const parsed = parseHash("#v1=9,9,9&v2=oops");
+    expect(parsed.scene.v1).toEqual([9, 9, 9]);
+    expect(parsed.scene.v2).toEqual(DEFAULT_SCENE.v2);
+  });
+
+  it("shortens very long bad values in the notice", () => {
+    const parsed = parseHash(`#P=${"9".repeat(5000)}x,0,0`);
+    expect(parsed.problems[0]!.length).toBeLessThan(200);
+  });
+
+  it("keeps keys it does not own for later features", () => {
+    const parsed = parseHash("#P=1,1,1&step=3&mode=distance");
+    expect(parsed.extra.get("step")).toBe("3");
+    expect(sceneToHash(parsed.scene, parsed.extra)).toMatch(/&step=3&mode=distance$/);
+  });
+});

@@ -1,0 +1,117 @@
+// The handles as a table: each name can be focused and moved with the keyboard, and each
+// coordinate is a text box for exact values. Invalid text is refused with a message and the
+// scene keeps its last good value.
+import { effect } from "@preact/signals-core";
+import { exactNumber, formatVec } from "../state/format";
+import { HANDLE_NAMES, handlePosition, moveHandle, type HandleName, type Vec3 } from "../state/scene";
+import type { Store } from "../state/store";
+import { KEY_HELP, keyOffset, nudge } from "./keys";
+import "./coordinates.css";
+
+const LABELS: Record<HandleName, string> = {
+  v1: "v1",
+  v2: "v2",
+  v3: "v3",
+  P: "P (ray origin)",
+  r: "r (direction)",
+};
+const AXES = ["x", "y", "z"] as const;
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Record<string, unknown> = {}): HTMLElementTagNameMap[K] {
+  return Object.assign(document.createElement(tag), props);
+}
+
+export function mountCoordinates(container: HTMLElement, store: Store): () => void {
+  const heading = el("h2", { textContent: "Coordinates" });
+  const help = el("p", { className: "coords-help", id: "coords-help", textContent: `Focus a name: ${KEY_HELP}.` });
+  const error = el("p", { className: "coords-error", hidden: true });
+  error.setAttribute("role", "alert");
+  const table = el("table", { className: "coords" });
+  const head = table.createTHead().insertRow();
+  for (const text of ["", ...AXES]) head.append(el("th", { textContent: text, scope: "col" }));
+  const body = table.createTBody();
+  const inputs = new Map<HandleName, HTMLInputElement[]>();
+  const names = new Map<HandleName, HTMLButtonElement>();
+
+  for (const name of HANDLE_NAMES) {
+    const row = body.insertRow();
+    row.dataset.handle = name;
+    const th = el("th", { scope: "row" });
+    const button = el("button", { type: "button", className: `handle-name handle-${name}`, textContent: LABELS[name] });
+    button.dataset.testid = `handle-${name}`;
+    button.setAttribute("aria-describedby", "coords-help");
+    button.addEventListener("keydown", (event) => {
+      const offset = keyOffset(event);
+      if (!offset) return;
+      event.preventDefault();
+      const scene = store.scene.value;
+      // Keys move what is drawn: for r that is the ray's tip, like a drag does.
+      store.scene.value = moveHandle(scene, name, nudge(handlePosition(scene, name), offset));
+    });
+    th.append(button);
+    row.append(th);
+    names.set(name, button);
+
+    const boxes = AXES.map((axis, i) => {
+      const input = el("input", { type: "text", inputMode: "decimal", spellcheck: false, autocomplete: "off" });
+      input.setAttribute("aria-label", `${name} ${axis}`);
+      input.dataset.testid = `input-${name}-${axis}`;
+      const commit = () => {
+        const value = input.value.trim() === "" ? NaN : Number(input.value);
+        const current = store.scene.value[name];
+        if (!Number.isFinite(value)) {
+          input.setAttribute("aria-invalid", "true");
+          showError(`${name} ${axis}: “${input.value.slice(0, 40)}” is not a finite number; kept ${exactNumber(current[i]!)}.`);
+          return;
+        }
+        const next = [...current] as [number, number, number];
+        next[i] = value;
+        if (name === "r" && next.every((x) => x === 0)) {
+          input.setAttribute("aria-invalid", "true");
+          showError("r = (0, 0, 0) is no direction; kept the previous r.");
+          return;
+        }
+        input.removeAttribute("aria-invalid");
+        showError("");
+        store.scene.value = { ...store.scene.value, [name]: next as Vec3 };
+      };
+      input.addEventListener("change", commit);
+      // The refused text stays while the user may fix it; leaving the box shows the kept value.
+      input.addEventListener("blur", () => {
+        if (input.getAttribute("aria-invalid")) input.value = exactNumber(store.scene.value[name][i]!);
+      });
+      input.addEventListener("keydown", (event) => {
+        if (event.key === "Enter") commit();
+        if (event.key === "Escape") {
+          input.value = exactNumber(store.scene.value[name][i]!);
+          input.removeAttribute("aria-invalid");
+          showError("");
+        }
+      });
+      const td = row.insertCell();
+      td.append(input);
+      return input;
+    });
+    inputs.set(name, boxes);
+  }
+
+  function showError(message: string) {
+    error.textContent = message;
+    error.hidden = message === "";
+  }
+
+  container.replaceChildren(heading, table, error, help);
+
+  const stop = effect(() => {
+    const scene = store.scene.value;
+    for (const name of HANDLE_NAMES) {
+      const value = scene[name];
+      names.get(name)!.setAttribute("aria-label", `${LABELS[name]} at ${formatVec(value)}`);
+      inputs.get(name)!.forEach((input, i) => {
+        if (document.activeElement === input) return; // never overwrite what the user is typing
+        input.value = exactNumber(value[i]!);
+      });
+    }
+  });
+  return stop;
+}

@@ -1,0 +1,30 @@
+// Messages between the solver client (main thread) and the Pyodide worker.
+// Scenes go in as plain arrays and answers come back as Python's JSON string,
+// so no Python object ever crosses into JavaScript (nothing to release).
+import type { Scene } from "../state/scene";
+
+/** One file of the py/raytri package, as shipped in the build. */
+export interface SolverSource {
+  /** Path inside the package, e.g. "intersect.py". */
+  name: string;
+  url: string;
+}
+
+export type ToWorker =
+  | { type: "init"; indexURL: string; sources: SolverSource[] }
+  | { type: "solve"; id: number; scene: Scene };
+
+export type FromWorker =
+  | { type: "progress"; stage: string; progress: number }
+  | { type: "ready"; versions: Record<string, string>; startMs: number }
+  | { type: "answer"; id: number; json: string; ms: number }
+  | { type: "failed"; message: string };
+
+/** The minimal Worker surface the client uses, so tests can pass a fake. */
+export interface WorkerLike {
+  postMessage(message: ToWorker): void;
+  terminate(): void;
+  onmessage: ((event: MessageEvent<FromWorker>) => void) | null;
+  onerror: ((event: ErrorEvent | Event) => void) | null;
+  onmessageerror: ((event: MessageEvent) => void) | null;
+}

@@ -1,0 +1,34 @@
+// Every number the page shows is formatted here, so panels, lists and inputs agree.
+
+/** A short human-readable number: 4 significant digits, exponent form for very large/small. */
+export function formatNumber(x: number | null | undefined, digits = 4): string {
+  if (x === null || x === undefined) return "—";
+  if (!Number.isFinite(x)) return String(x);
+  if (x === 0) return "0"; // also folds −0
+  const abs = Math.abs(x);
+  if (abs >= 1e5 || abs < 1e-3) {
+    const [mantissa, exponent] = x.toExponential(digits - 1).split("e");
+    return `${trimZeros(mantissa ?? "")}e${Number(exponent)}`;
+  }
+  const fixed = x.toPrecision(digits);
+  return fixed.includes("e") ? String(Number(fixed)) : trimZeros(fixed);
+}
+
+function trimZeros(s: string): string {
+  return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
+}
+
+/** The same number for KaTeX: a TeX minus, and ×10^k instead of e-notation. */
+export function texNumber(x: number | null | undefined, digits = 4): string {
+  const s = formatNumber(x, digits);
+  if (s === "—") return "\\text{—}";
+  const m = /^(-?[\d.]+)e(-?\d+)$/.exec(s);
+  return m ? `${m[1]}{\\times}10^{${m[2]}}` : s;
+}
+
+/** A vector as "(x, y, z)" for plain text and screen readers. */
+export const formatVec = (v: readonly number[] | null | undefined, digits = 4): string =>
+  v ? `(${v.map((x) => formatNumber(x, digits)).join(", ")})` : "—";
+
+/** The exact value for a text box or a link: the shortest string that reads back to x. */
+export const exactNumber = (x: number): string => (Object.is(x, -0) ? "0" : String(x));

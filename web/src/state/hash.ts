@@ -1,0 +1,81 @@
+// Scene <-> URL hash: #v1=x,y,z&v2=x,y,z&v3=x,y,z&P=x,y,z&r=x,y,z
+// Numbers in any form Number() reads (2.5e-3, .5, 0x10). Pure, so it is unit-tested.
+import { DEFAULT_SCENE, HANDLE_NAMES, type HandleName, type Scene, type Vec3 } from "./scene";
+import { exactNumber } from "./format";
+
+/**
+ * The hash's key=value pairs. Not URLSearchParams: that reads "+" as a space, and a
+ * hand-typed "2.5e+3" must stay a number.
+ */
+export function hashParams(hash: string): Map<string, string> {
+  const params = new Map<string, string>();
+  for (const part of hash.replace(/^#/, "").split("&")) {
+    if (!part) continue;
+    const eq = part.indexOf("=");
+    const [key, value] = eq < 0 ? [part, ""] : [part.slice(0, eq), part.slice(eq + 1)];
+    params.set(decode(key), decode(value));
+  }
+  return params;
+}
+
+function decode(s: string): string {
+  try {
+    return decodeURIComponent(s);
+  } catch {
+    return s; // a stray "%" is kept as typed; the value check reports it
+  }
+}
+
+const encode = (s: string): string => encodeURIComponent(s).replace(/%2C/g, ",");
+
+export interface ParsedHash {
+  scene: Scene;
+  /** One plain sentence per value that was unusable and replaced by its default. */
+  problems: string[];
+  /** Keys the hash holds that are not scene values (later features read these). */
+  extra: Map<string, string>;
+}
+
+const MAX_SHOWN = 40; // a notice quotes at most this much of a bad value
+
+function quote(raw: string): string {
+  const shown = raw.length > MAX_SHOWN ? `${raw.slice(0, MAX_SHOWN)}…` : raw;
+  return `“${shown}”`;
+}
+
+function parseVec3(raw: string): Vec3 | string {
+  const parts = raw.split(",");
+  if (parts.length !== 3) return `needs 3 numbers separated by commas, got ${parts.length}`;
+  const values = parts.map((p) => (p.trim() === "" ? NaN : Number(p)));
+  const bad = values.findIndex((x) => !Number.isFinite(x));
+  if (bad >= 0) return `${quote(parts[bad] ?? "")} is not a finite number`;
+  return values as unknown as Vec3;
+}
+
+export function parseHash(hash: string): ParsedHash {
+  const params = hashParams(hash);
+  const scene: Record<HandleName, Vec3> = { ...DEFAULT_SCENE };
+  const problems: string[] = [];
+  for (const name of HANDLE_NAMES) {
+    const raw = params.get(name);
+    params.delete(name);
+    if (raw === undefined) continue;
+    const parsed = parseVec3(raw);
+    if (typeof parsed === "string") problems.push(`${name} ${parsed}; using the default ${formatDefault(name)}.`);
+    else scene[name] = parsed;
+  }
+  if (scene.r.every((x) => x === 0)) {
+    problems.push(`r = (0, 0, 0) is no direction; using the default ${formatDefault("r")}.`);
+    scene.r = DEFAULT_SCENE.r;
+  }
+  return { scene, problems, extra: params };
+}
+
+const formatDefault = (name: HandleName): string => `(${DEFAULT_SCENE[name].map(exactNumber).join(", ")})`;
+
+/** The hash for a scene, with any extra keys kept after the scene values. */
+export function sceneToHash(scene: Scene, extra?: ReadonlyMap<string, string>): string {
+  const parts = HANDLE_NAMES.map((name) => `${name}=${encode(scene[name].map(exactNumber).join(","))}`);
+  for (const [key, value] of extra ?? []) parts.push(`${encode(key)}=${encode(value)}`);
+  return `#${parts.join("&")}`;
+}

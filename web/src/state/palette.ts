@@ -1,0 +1,18 @@
+// One colour per quantity, used by the 3D view, the KaTeX panels and the CSS alike.
+// Chosen dark enough for WCAG AA text contrast on the light panel background.
+export const COLORS = {
+  r: "#c2410c", // ray direction, orange
+  e12: "#1d4ed8", // edge v1→v2, blue
+  e13: "#047857", // edge v1→v3, green
+  n: "#7e22ce", // normal n = e12 × e13, purple
+  P: "#111827", // the ray's origin
+  point: "#be123c", // the crossing point
+  triangle: "#64748b",
+} as const;
+
+export type ColorName = keyof typeof COLORS;
+
+/** Exposes the palette to CSS as --c-r, --c-e12, … so stylesheets never repeat a colour. */
+export function applyPaletteToCss(root: HTMLElement = document.documentElement): void {
+  for (const [name, hex] of Object.entries(COLORS)) root.style.setProperty(`--c-${name}`, hex);
+}

@@ -1,0 +1,51 @@
+// What Python's raytri.web.solve returns (py/raytri/web.py), typed for the panels.
+import type { Scene, Vec3 } from "./scene";
+
+export type Matrix3 = readonly [Vec3, Vec3, Vec3];
+export type Boundary = "e12" | "e13" | "e23" | "v1" | "v2" | "v3";
+export type Region = "face" | Boundary;
+
+export interface Intersection {
+  status: "inside" | "outside" | "parallel" | "degenerate";
+  alpha: number | null;
+  u: number | null;
+  v: number | null;
+  matrix: Matrix3;
+  rhs: Vec3;
+  det: number;
+  inverse: Matrix3 | null;
+  cond: number | null;
+  e12: Vec3;
+  e13: Vec3;
+  normal: Vec3;
+  point: Vec3 | null;
+  point_uv: Vec3 | null;
+  behind: boolean;
+  boundary: Boundary | null;
+}
+
+export interface ClosestPoint {
+  status: "ok" | "degenerate";
+  distance: number | null;
+  closest: Vec3 | null;
+  foot: Vec3 | null;
+  alpha: number | null;
+  u: number | null;
+  v: number | null;
+  region: Region | null;
+}
+
+export type SolverAnswer = { ok: true; intersect: Intersection; closest: ClosestPoint } | { ok: false; error: string };
+
+/** Python's answer, tagged with the Scene it answers, so nothing stale is shown as current. */
+export type Result = SolverAnswer & {
+  scene: Scene;
+  /** Time Python spent in the worker, in milliseconds. */
+  ms: number;
+};
+
+/** The solver engine's life cycle, shown by the loading panel and the `engine` test hook. */
+export type EngineState =
+  | { state: "loading"; stage: string; progress: number }
+  | { state: "ready"; versions: Record<string, string>; startMs: number }
+  | { state: "error"; message: string };

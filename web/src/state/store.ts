@@ -1,0 +1,26 @@
+// The one store. Inputs write `scene`; the solver client writes `result` and `engine`;
+// the view and the panels only read (subscribe with effect() from @preact/signals-core).
+import { signal, type Signal } from "@preact/signals-core";
+import type { EngineState, Result } from "./result";
+import type { HandleName, Scene } from "./scene";
+
+export interface Store {
+  scene: Signal<Scene>;
+  /** Python's latest answer; compare result.scene with scene to know whether it is current. */
+  result: Signal<Result | null>;
+  engine: Signal<EngineState>;
+  /** Plain sentences about input that was refused or replaced (a bad link, a bad number). */
+  notices: Signal<readonly string[]>;
+  /** The handle being dragged right now, if any (the view highlights it, the hash waits). */
+  dragging: Signal<HandleName | null>;
+}
+
+export function createStore(scene: Scene): Store {
+  return {
+    scene: signal(scene),
+    result: signal(null),
+    engine: signal({ state: "loading", stage: "Starting Python…", progress: 0 }),
+    notices: signal([]),
+    dragging: signal(null),
+  };
+}
