@@ -4,6 +4,8 @@ import { existsSync } from "node:fs";
 // Debian's Chromium when present (these machines cannot download Playwright's own browser).
 const executablePath = process.env.CHROMIUM_PATH ?? (existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined);
 const PORT = 4173;
+/** A second server for the same build under a sub-path, as a course site would host it. */
+export const SUBPATH_URL = "http://127.0.0.1:4174/course/raytri-lab/";
 
 export default defineConfig({
   testDir: "tests/e2e",
@@ -32,10 +34,18 @@ export default defineConfig({
     },
   },
   // The built site, as a user gets it (npm test builds first).
-  webServer: {
-    command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
-    url: `http://127.0.0.1:${PORT}/`,
-    reuseExistingServer: !process.env.CI,
-    timeout: 30_000,
-  },
+  webServer: [
+    {
+      command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
+      url: `http://127.0.0.1:${PORT}/`,
+      reuseExistingServer: !process.env.CI,
+      timeout: 30_000,
+    },
+    {
+      command: "npx vite preview --port 4174 --strictPort --host 127.0.0.1 --base /course/raytri-lab/",
+      url: SUBPATH_URL,
+      reuseExistingServer: !process.env.CI,
+      timeout: 30_000,
+    },
+  ],
 });

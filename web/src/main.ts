@@ -4,12 +4,23 @@ import { createStore } from "./state/store";
 import { parseHash } from "./state/hash";
 import { applyPaletteToCss } from "./state/palette";
 import { connectSolver } from "./solver";
+import { mountView } from "./view";
+import { mountCoordinates } from "./inputs/coordinates";
+import { syncHash } from "./inputs/hash-sync";
+import { mountNotices } from "./panels/notices";
 
 applyPaletteToCss();
 const initial = parseHash(location.hash);
 const store = createStore(initial.scene);
 store.notices.value = initial.problems;
-const solver = connectSolver(store);
+const byId = (id: string) => document.getElementById(id)!;
 
-// Test and debugging hook: the store (read-only use) and the solver client.
-Object.assign(window, { __raytri: { store, solver } });
+// The view first: the scene is draggable while Python is still loading.
+const view = mountView(byId("stage"), store);
+const solver = connectSolver(store);
+mountCoordinates(byId("handles-panel"), store);
+mountNotices(byId("notices"), store);
+syncHash(store);
+
+// Test and debugging hook: the store (read-only use), the view's projection, the solver client.
+Object.assign(window, { __raytri: { store, view, solver } });

@@ -1,0 +1,37 @@
+#!/usr/bin/env node
+// Screenshots of the built app at desktop (1280×800) and phone (390×844) sizes, for looking at
+// the page after a UI change. Serve dist/ first (npm run preview). Usage:
+//   node scripts/screenshots.mjs [baseURL] [hash ...]     → test-results/screenshots/*.png
+//   node scripts/screenshots.mjs --readme                  → also public/screenshot.png
+import { chromium } from "playwright-core";
+import { existsSync, mkdirSync, copyFileSync } from "node:fs";
+
+const args = process.argv.slice(2);
+const readme = args.includes("--readme");
+const rest = args.filter((a) => a !== "--readme");
+const base = rest[0]?.startsWith("http") ? rest.shift() : "http://127.0.0.1:4173/";
+const hashes = rest.length ? rest : [""];
+const sizes = { desktop: { width: 1280, height: 800 }, phone: { width: 390, height: 844 } };
+const out = "test-results/screenshots";
+mkdirSync(out, { recursive: true });
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? (existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined),
+  args: ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
+    "--disable-sync", "--no-first-run", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
+});
+for (const [i, hash] of hashes.entries()) {
+  for (const [name, viewport] of Object.entries(sizes)) {
+    const page = await browser.newPage({ viewport, deviceScaleFactor: name === "phone" ? 2 : 1 });
+    await page.goto(base + hash);
+    await page.getByTestId("engine").and(page.locator('[data-state="ready"]')).waitFor({ timeout: 60_000 });
+    await page.locator('[data-testid="verdict"][data-current="true"]').waitFor();
+    await page.waitForTimeout(300);
+    const file = `${out}/${i}-${name}.png`;
+    await page.screenshot({ path: file, fullPage: name === "phone" });
+    console.log(file);
+    await page.close();
+  }
+}
+await browser.close();
+if (readme) copyFileSync(`${out}/0-desktop.png`, "public/screenshot.png");

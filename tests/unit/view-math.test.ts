@@ -1,0 +1,86 @@
+import { describe, expect, it } from "vitest";
+import { DEFAULT_SCENE } from "../../web/src/state/scene";
+import {
+  boundingSphere,
+  closestOnLineToRay,
+  cross,
+  fitDistance,
+  normalDisplayLength,
+  roundTo,
+  snappedMove,
+  snapStep,
+  worldPerPixel,
+} from "../../web/src/view/math";
+
+describe("closestOnLineToRay", () => {
+  it("finds the axis parameter nearest a skew ray", () => {
+    // x axis through (0,0,0); a ray going down through (3, 5, 10)
+    expect(closestOnLineToRay([0, 0, 0], [1, 0, 0], [3, 5, 10], [0, 0, -1])).toBeCloseTo(3);
+    // the line through (1,2,3) along y, a ray parallel to x through (7, -4, 3)
+    expect(closestOnLineToRay([1, 2, 3], [0, 1, 0], [7, -4, 3], [1, 0, 0])).toBeCloseTo(-6);
+  });
+  it("is null for parallel directions", () => {
+    expect(closestOnLineToRay([0, 0, 0], [0, 0, 1], [1, 1, 5], [0, 0, -2])).toBeNull();
+    expect(closestOnLineToRay([0, 0, 0], [0, 0, 0], [1, 1, 5], [0, 0, -2])).toBeNull();
+  });
+});
+
+describe("screen scale and framing", () => {
+  it("worldPerPixel spans the view height at the given distance", () => {
+    // fov 90°: the view is 2·d tall
+    expect(worldPerPixel(5, 90, 500) * 500).toBeCloseTo(10);
+  });
+  it("fitDistance uses the narrower field of view", () => {
+    const wide = fitDistance(1, 40, 2, 1);
+    const tall = fitDistance(1, 40, 0.5, 1);
+    expect(wide).toBeCloseTo(1 / Math.sin((20 * Math.PI) / 180));
+    expect(tall).toBeGreaterThan(wide);
+  });
+  it("boundingSphere holds every point", () => {
+    const points = [DEFAULT_SCENE.v1, DEFAULT_SCENE.v2, DEFAULT_SCENE.v3, DEFAULT_SCENE.P];
+    const { center, radius } = boundingSphere(points);
+    for (const p of points)
+      expect(Math.hypot(p[0] - center[0], p[1] - center[1], p[2] - center[2])).toBeLessThanOrEqual(radius + 1e-12);
+  });
+});
+
+describe("normal for display", () => {
+  it("is e12 × e13 with a readable length", () => {
+    expect(cross([2, 0, 0], [0, 2, 0])).toEqual([0, 0, 4]);
+    expect(normalDisplayLength([0, 0, 4], [2, 0, 0], [0, 2, 0])).toBeCloseTo(1);
+  });
+  it("is hidden (length 0) for a degenerate triangle", () => {
+    expect(normalDisplayLength([0, 0, 0], [2, 0, 0], [4, 0, 0])).toBe(0);
+  });
+});
+
+describe("snapping a drag", () => {
+  it("rounds to the step without float noise", () => {
+    expect(roundTo(0.1 + 0.2)).toBe(0.3);
+    expect(roundTo(-0.0001)).toBe(0);
+    expect(roundTo(1.23456, 0.01)).toBe(1.23);
+    expect(snapStep(0.0047)).toBe(0.001);
+    expect(snapStep(0.05)).toBe(0.01);
+    expect(snapStep(Number.NaN)).toBe(0.001);
+  });
+  it("rounds the moved value and keeps unchanged coordinates exact", () => {
+    const scene = { ...DEFAULT_SCENE, v1: [0.12345, 0, 0] as const };
+    const next = snappedMove(scene, "v1", [0.12345, 0.40004, -0.2], 0.001);
+    expect(next.v1).toEqual([0.12345, 0.4, -0.2]);
+    expect(next.v2).toBe(scene.v2);
+  });
+  it("moving the tip rounds the direction r, not the tip, and P stays", () => {
+    const next = snappedMove(DEFAULT_SCENE, "r", [0.7, 0.6, 0.5], 0.001);
+    expect(next.r).toEqual([0.2, 0.1, -1]);
+    expect(next.P).toBe(DEFAULT_SCENE.P);
+  });
+  it("refuses r = 0, also after rounding", () => {
+    expect(snappedMove(DEFAULT_SCENE, "r", [0.5, 0.5, 1.5], 0.001)).toBe(DEFAULT_SCENE);
+    expect(snappedMove(DEFAULT_SCENE, "r", [0.5001, 0.5, 1.5], 0.001)).toBe(DEFAULT_SCENE);
+  });
+  it("moving P carries the ray along", () => {
+    const next = snappedMove(DEFAULT_SCENE, "P", [1, 1, 2], 0.001);
+    expect(next.P).toEqual([1, 1, 2]);
+    expect(next.r).toBe(DEFAULT_SCENE.r);
+  });
+});

@@ -1,0 +1,74 @@
+// The crossing point p, exactly as Python reported it (result.intersect.point): a ring that
+// always faces the camera, filled when the point is inside the triangle, hollow when it is only
+// on the triangle's plane. Dimmed while Python has not answered the latest scene yet.
+import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector3 } from "three";
+import { COLORS } from "../state/palette";
+import type { Result } from "../state/result";
+import { sameScene, type Scene } from "../state/scene";
+import { makeLabel } from "./labels";
+import type { Stage } from "./stage";
+
+const RING_RADIUS_PX = 11;
+const STALE_OPACITY = 0.45;
+
+export class CrossingView {
+  readonly group = new Group();
+  private readonly ringMaterial = markerMaterial();
+  private readonly dotMaterial = markerMaterial();
+  private readonly ring = new Mesh(new RingGeometry(0.62, 1, 40), this.ringMaterial);
+  private readonly dot = new Mesh(new CircleGeometry(0.4, 32), this.dotMaterial);
+  private readonly label = makeLabel("p", { color: COLORS.point, className: "rt-label--ne" });
+  private readonly point = new Vector3();
+  private readonly toCamera = new Vector3();
+
+  constructor() {
+    this.group.name = "crossing";
+    for (const mesh of [this.ring, this.dot]) {
+      mesh.renderOrder = 10; // drawn last and on top: never hidden inside the face or a line
+      mesh.frustumCulled = false;
+    }
+    this.label.center.set(0, 1); // bottom-left corner at the point; the class adds a gap
+    this.group.add(this.ring, this.dot, this.label);
+    this.group.visible = false;
+  }
+
+  /** Show Python's point if the answer has one; dim it if it answers an older scene. */
+  update(result: Result | null, scene: Scene): void {
+    const point = result?.ok ? result.intersect.point : null;
+    this.group.visible = point !== null;
+    if (!result?.ok || point === null) return;
+    this.point.fromArray(point);
+    this.dot.visible = result.intersect.status === "inside";
+    const opacity = sameScene(result.scene, scene) ? 1 : STALE_OPACITY;
+    this.ringMaterial.opacity = opacity;
+    this.dotMaterial.opacity = opacity;
+    this.label.element.style.opacity = String(opacity);
+    this.label.element.dataset.stale = String(opacity < 1);
+  }
+
+  layout(stage: Stage): void {
+    if (!this.group.visible) return;
+    const size = RING_RADIUS_PX * stage.worldPerPixelAt(this.point);
+    // A tiny step toward the camera keeps the flat marker in front of the face it lies on.
+    this.toCamera
+      .subVectors(stage.camera.position, this.point)
+      .normalize()
+      .multiplyScalar(size * 0.05);
+    for (const mesh of [this.ring, this.dot]) {
+      mesh.position.copy(this.point).add(this.toCamera);
+      mesh.quaternion.copy(stage.camera.quaternion);
+      mesh.scale.setScalar(size);
+    }
+    this.label.position.copy(this.point);
+  }
+}
+
+function markerMaterial(): MeshBasicMaterial {
+  return new MeshBasicMaterial({
+    color: COLORS.point,
+    transparent: true,
+    depthTest: false,
+    depthWrite: false,
+    side: DoubleSide,
+  });
+}

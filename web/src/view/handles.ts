@@ -1,0 +1,126 @@
+// The five draggable handles: spheres at v1, v2, v3, P and the ray's tip P + r. They keep a
+// constant size on screen, are picked by screen distance (generous on touch), and grow when
+// hovered or dragged.
+import { Group, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, Vector3 } from "three";
+import { COLORS } from "../state/palette";
+import { HANDLE_NAMES, handlePosition, type HandleName, type Scene } from "../state/scene";
+import type { Stage } from "./stage";
+
+export const HANDLE_RADIUS_PX = 8;
+const HIGHLIGHT_SCALE = 1.4;
+/** Pick radius in CSS pixels around a handle's centre. */
+export const PICK_RADIUS_PX = { mouse: 16, pen: 18, touch: 28 } as const;
+
+const HANDLE_COLOR: Record<HandleName, string> = {
+  v1: COLORS.triangle,
+  v2: COLORS.triangle,
+  v3: COLORS.triangle,
+  P: COLORS.P,
+  r: COLORS.r,
+};
+
+export class HandlesView {
+  readonly group = new Group();
+  private readonly meshes = new Map<HandleName, Mesh<SphereGeometry, MeshStandardMaterial>>();
+  private readonly positions = new Map<HandleName, Vector3>();
+  private highlighted: HandleName | null = null;
+  private readonly projected = new Vector3();
+  private readonly inView = new Vector3();
+  /** A soft halo around the highlighted handle (also readable for the near-black P). */
+  private readonly halo: Mesh<SphereGeometry, MeshBasicMaterial>;
+
+  constructor() {
+    this.group.name = "handles";
+    const geometry = new SphereGeometry(1, 24, 16);
+    for (const name of HANDLE_NAMES) {
+      const material = new MeshStandardMaterial({ color: HANDLE_COLOR[name], roughness: 0.45, metalness: 0 });
+      const mesh = new Mesh(geometry, material);
+      mesh.name = `handle-${name}`;
+      mesh.renderOrder = 5;
+      this.meshes.set(name, mesh);
+      this.positions.set(name, new Vector3());
+      this.group.add(mesh);
+    }
+    this.halo = new Mesh(
+      new SphereGeometry(1, 24, 16),
+      new MeshBasicMaterial({ color: "#f59e0b", transparent: true, opacity: 0.35, depthWrite: false }),
+    );
+    this.halo.visible = false;
+    this.halo.renderOrder = 6;
+    this.group.add(this.halo);
+  }
+
+  update(scene: Scene): void {
+    for (const name of HANDLE_NAMES) {
+      const p = this.positions.get(name)!.fromArray(handlePosition(scene, name));
+      this.meshes.get(name)!.position.copy(p);
+    }
+  }
+
+  /** Highlight one handle (hovered or dragged), or none. */
+  highlight(name: HandleName | null): void {
+    if (name === this.highlighted) return;
+    this.highlighted = name;
+    for (const [n, mesh] of this.meshes) {
+      if (n === name) mesh.material.emissive.set(HANDLE_COLOR[n]).multiplyScalar(0.5);
+      else mesh.material.emissive.setRGB(0, 0, 0);
+    }
+    this.halo.visible = name !== null;
+  }
+
+  layout(stage: Stage): void {
+    for (const [name, mesh] of this.meshes) {
+      const scale = name === this.highlighted ? HIGHLIGHT_SCALE : 1;
+      mesh.scale.setScalar(HANDLE_RADIUS_PX * scale * stage.worldPerPixelAt(mesh.position));
+      if (name === this.highlighted) {
+        this.halo.position.copy(mesh.position);
+        this.halo.scale.copy(mesh.scale).multiplyScalar(1.6);
+      }
+    }
+  }
+
+  /** Where a handle is, in world coordinates (the scene last drawn). */
+  position(name: HandleName): Vector3 {
+    return this.positions.get(name)!;
+  }
+
+  /**
+   * The handle's centre in viewport CSS pixels (clientX/clientY), or null when it is behind the
+   * camera. Reads the camera's current matrices.
+   */
+  screenPosition(stage: Stage, name: HandleName): { x: number; y: number } | null {
+    const world = this.positions.get(name)!;
+    stage.camera.updateMatrixWorld();
+    if (this.inView.copy(world).applyMatrix4(stage.camera.matrixWorldInverse).z >= -stage.camera.near) return null;
+    this.projected.copy(world).project(stage.camera);
+    const rect = stage.canvas.getBoundingClientRect();
+    return {
+      x: rect.left + ((this.projected.x + 1) / 2) * rect.width,
+      y: rect.top + ((1 - this.projected.y) / 2) * rect.height,
+    };
+  }
+
+  /**
+   * The handle under a pointer at (clientX, clientY): the nearest on screen within the pick
+   * radius for this kind of pointer; among (nearly) equally near ones, the one nearest the camera.
+   */
+  pick(stage: Stage, clientX: number, clientY: number, pointerType: string): HandleName | null {
+    const radius = PICK_RADIUS_PX[pointerType as keyof typeof PICK_RADIUS_PX] ?? PICK_RADIUS_PX.mouse;
+    let best: HandleName | null = null;
+    let bestScore = Infinity;
+    for (const name of HANDLE_NAMES) {
+      const s = this.screenPosition(stage, name);
+      if (!s) continue;
+      const d = Math.hypot(s.x - clientX, s.y - clientY);
+      if (d > radius) continue;
+      // Screen distance first (rounded to 3 px so overlapping spheres tie), then depth.
+      const depth = -this.inView.copy(this.positions.get(name)!).applyMatrix4(stage.camera.matrixWorldInverse).z;
+      const score = Math.round(d / 3) * 1e6 + depth;
+      if (score < bestScore) {
+        bestScore = score;
+        best = name;
+      }
+    }
+    return best;
+  }
+}

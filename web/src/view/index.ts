@@ -1,0 +1,108 @@
+// mountView: the three.js view of the triangle, the ray and the crossing point. It only reads
+// the store (scene, result, dragging) and redraws; a drag writes store.scene through moveHandle.
+import "./view.css";
+import { effect, signal } from "@preact/signals-core";
+import { Vector3 } from "three";
+import { HANDLE_NAMES, handlePosition, type HandleName, type Scene, type Vec3 } from "../state/scene";
+import type { Store } from "../state/store";
+import { CrossingView } from "./crossing";
+import { attachDrag } from "./drag";
+import { createGrid } from "./grid";
+import { DragGuide } from "./guide";
+import { HandlesView } from "./handles";
+import { createHint } from "./hint";
+import { boundingSphere, fitDistance } from "./math";
+import { NormalView } from "./normal";
+import { RayView } from "./ray";
+import { createStage } from "./stage";
+import { TriangleView } from "./triangle";
+
+export interface ViewHandle {
+  /** A handle's centre in viewport CSS pixels (clientX/clientY space), null if behind the camera. */
+  screenPosition(name: HandleName): { x: number; y: number } | null;
+  /** The camera's unit look direction in world coordinates. */
+  viewDirection(): Vec3;
+  setCamera(position: Vec3, target: Vec3): void;
+  dispose(): void;
+}
+
+/** The 3/4 view from above, in front and to the right, used at start and by "Reset view". */
+const VIEW_FROM: Vec3 = [1, -1.9, 0.95];
+
+export function mountView(container: HTMLElement, store: Store): ViewHandle {
+  if (getComputedStyle(container).position === "static") container.style.position = "relative";
+  const stage = createStage(container);
+  const triangle = new TriangleView();
+  const ray = new RayView();
+  const normal = new NormalView();
+  const crossing = new CrossingView();
+  const handles = new HandlesView();
+  const guide = new DragGuide();
+  stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
+
+  const removeLayout = stage.onLayout((s) => {
+    triangle.layout(s);
+    ray.layout(s);
+    normal.layout(s);
+    crossing.layout(s);
+    handles.layout(s);
+  });
+
+  const hovered = signal<HandleName | null>(null);
+  const disposers = [
+    effect(() => {
+      const scene = store.scene.value;
+      triangle.update(scene);
+      ray.update(scene);
+      normal.update(scene);
+      handles.update(scene);
+      stage.requestRender();
+    }),
+    effect(() => {
+      crossing.update(store.result.value, store.scene.value);
+      stage.requestRender();
+    }),
+    effect(() => {
+      const active = store.dragging.value ?? hovered.value;
+      handles.highlight(active);
+      stage.root.dataset.highlight = active ?? "";
+      stage.requestRender();
+    }),
+  ];
+
+  const detachDrag = attachDrag({ stage, store, handles, guide, onHover: (name) => (hovered.value = name) });
+
+  function frame(scene: Scene): void {
+    const { center, radius } = boundingSphere(HANDLE_NAMES.map((name) => handlePosition(scene, name)));
+    const distance = fitDistance(radius, stage.camera.fov, stage.camera.aspect, 1.05);
+    const dir = new Vector3(...VIEW_FROM).normalize();
+    setCamera([center[0] + dir.x * distance, center[1] + dir.y * distance, center[2] + dir.z * distance], center);
+  }
+
+  function setCamera(position: Vec3, target: Vec3): void {
+    stage.camera.position.set(...position);
+    stage.controls.target.set(...target);
+    stage.controls.update(); // looks at the target and fires "change" → render
+    stage.requestRender();
+  }
+
+  frame(store.scene.peek());
+  const removeHint = createHint(stage.root, () => frame(store.scene.peek()));
+  const look = new Vector3();
+
+  return {
+    screenPosition: (name) => handles.screenPosition(stage, name),
+    viewDirection() {
+      stage.camera.getWorldDirection(look);
+      return [look.x, look.y, look.z];
+    },
+    setCamera,
+    dispose() {
+      detachDrag();
+      for (const dispose of disposers) dispose();
+      removeLayout();
+      removeHint();
+      stage.dispose();
+    },
+  };
+}

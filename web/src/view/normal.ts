@@ -1,0 +1,42 @@
+// The normal n = e12 × e13, drawn from the triangle's centroid at a readable length.
+// Display only (the direction of the face); the answer itself comes from Python.
+import { Group, Vector3 } from "three";
+import { COLORS } from "../state/palette";
+import type { Scene } from "../state/scene";
+import { Arrow } from "./lines";
+import { makeLabel, placeAway } from "./labels";
+import { cross, normalDisplayLength, sub } from "./math";
+import type { Stage } from "./stage";
+
+export class NormalView {
+  readonly group = new Group();
+  private readonly arrow = new Arrow({ color: COLORS.n, width: 3.5 });
+  private readonly label = makeLabel("n", { color: COLORS.n });
+  private readonly from = new Vector3();
+  private readonly to = new Vector3();
+  private readonly unit = new Vector3();
+
+  constructor() {
+    this.group.name = "normal";
+    this.group.add(this.arrow.group, this.label);
+  }
+
+  update(scene: Scene): void {
+    const e12 = sub(scene.v2, scene.v1);
+    const e13 = sub(scene.v3, scene.v1);
+    const n = cross(e12, e13);
+    const length = normalDisplayLength(n, e12, e13);
+    this.group.visible = length > 0; // a degenerate triangle has no normal to show
+    if (!this.group.visible) return;
+    this.from.fromArray(scene.v1).add(this.to.fromArray(scene.v2)).add(this.to.fromArray(scene.v3)).divideScalar(3);
+    this.unit.fromArray(n).normalize();
+    this.to.copy(this.from).addScaledVector(this.unit, length);
+    this.arrow.set(this.from, this.to);
+  }
+
+  layout(stage: Stage): void {
+    if (!this.group.visible) return;
+    this.arrow.layout(stage);
+    placeAway(this.label, this.to, this.from, 12, stage);
+  }
+}
