@@ -42,7 +42,7 @@ export default defineConfig({
       timeout: 30_000,
     },
     {
-      command: "npx vite preview --port 4174 --strictPort --host 127.0.0.1 --base /course/raytri-lab/",
+      command: "node tests/e2e/serve-subpath.mjs 4174 /course/raytri-lab/",
       url: SUBPATH_URL,
       reuseExistingServer: !process.env.CI,
       timeout: 30_000,

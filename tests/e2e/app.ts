@@ -29,7 +29,9 @@ export const pageErrors = (page: Page): string[] => (page as Page & { __errors?:
 
 /** The scene the store holds right now. */
 export const currentScene = (page: Page): Promise<Scene> =>
-  page.evaluate(() => (window as unknown as { __raytri: { store: { scene: { value: Scene } } } }).__raytri.store.scene.value);
+  page.evaluate(
+    () => (window as unknown as { __raytri: { store: { scene: { value: Scene } } } }).__raytri.store.scene.value,
+  );
 
 /** Waits until the panels show Python's answer for the current scene, then returns it. */
 export async function settledScene(page: Page): Promise<Scene> {

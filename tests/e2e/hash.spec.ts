@@ -7,7 +7,7 @@ test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 const DEFAULT_P = [0.5, 0.5, 1.5];
 
 test("a malformed hash shows a notice and uses the defaults, and the page still solves", async ({ page }) => {
-  await openApp(page, "#v1=1,2&P=NaN,0,0&r=<img src=x onerror=alert(1)>");
+  await openApp(page, "#v1=1,2&P=NaN,0,0&r=<img src=x onerror=alert(1)>,0,0");
   const notices = page.getByTestId("notices");
   await expect(notices).toBeVisible();
   await expect(notices).toContainText("v1 needs 3 numbers");

@@ -47,7 +47,10 @@ test("numbers in any form Number() reads", async ({ page }) => {
 
 test("a ray through a vertex is inside, at that vertex, even with awkward decimals", async ({ page }) => {
   // P sits straight above v2; 0.1, 0.7 and 0.3 are not exact in binary.
-  await openApp(page, hashOf({ v1: [0.1, 0.7, 0.3], v2: [1.3, 0.7, 0.3], v3: [0.1, 1.9, 0.3], P: [1.3, 0.7, 2.1], r: [0, 0, -0.7] }));
+  await openApp(
+    page,
+    hashOf({ v1: [0.1, 0.7, 0.3], v2: [1.3, 0.7, 0.3], v3: [0.1, 1.9, 0.3], P: [1.3, 0.7, 2.1], r: [0, 0, -0.7] }),
+  );
   await settledScene(page);
   const verdict = page.getByTestId("verdict");
   await expect(verdict).toHaveAttribute("data-value", "inside");

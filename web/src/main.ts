@@ -8,6 +8,7 @@ import { mountView } from "./view";
 import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
+import { mountPanels } from "./panels";
 
 applyPaletteToCss();
 const initial = parseHash(location.hash);
@@ -18,6 +19,16 @@ const byId = (id: string) => document.getElementById(id)!;
 // The view first: the scene is draggable while Python is still loading.
 const view = mountView(byId("stage"), store);
 const solver = connectSolver(store);
+mountPanels(
+  store,
+  {
+    engine: byId("engine"),
+    verdict: byId("verdict-panel"),
+    equation: byId("equation-panel"),
+    solution: byId("solution-panel"),
+  },
+  { onRetry: () => solver.restart() },
+);
 mountCoordinates(byId("handles-panel"), store);
 mountNotices(byId("notices"), store);
 syncHash(store);

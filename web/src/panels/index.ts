@@ -1,0 +1,48 @@
+// The right-hand panels and the engine status: mountPanels wires the small modules to the store.
+import "katex/dist/katex.min.css";
+import "./panels.css";
+import type { Store } from "../state/store";
+import { mountEngine } from "./engine";
+import { mountVerdict } from "./verdict";
+import { mountEquation } from "./equation";
+import { mountSolution } from "./solution";
+import { mountStale } from "./stale";
+
+export interface PanelElements {
+  engine: HTMLElement;
+  verdict: HTMLElement;
+  equation: HTMLElement;
+  solution: HTMLElement;
+}
+
+export interface PanelOptions {
+  /** Called by the engine's Retry button after Python failed to load. */
+  onRetry?: () => void;
+}
+
+/** Mounts the engine status and the three panels; returns a function that removes them. */
+export function mountPanels(store: Store, els: PanelElements, options: PanelOptions = {}): () => void {
+  const equation = mountEquation(store, els.equation);
+  const disposers = [
+    mountEngine(store, els.engine, options.onRetry),
+    mountVerdict(store, els.verdict),
+    () => equation.dispose(),
+    mountSolution(store, els.solution),
+  ];
+  const verdict = els.verdict.querySelector<HTMLElement>('[data-testid="verdict"]');
+  if (verdict)
+    disposers.push(
+      mountStale(
+        store,
+        [
+          { panel: els.verdict, shown: store.result },
+          { panel: els.equation, shown: equation.shown },
+          { panel: els.solution, shown: store.result },
+        ],
+        verdict,
+      ),
+    );
+  return () => {
+    for (const dispose of disposers.reverse()) dispose();
+  };
+}

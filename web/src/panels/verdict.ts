@@ -1,0 +1,52 @@
+// The big verdict: inside / outside / parallel / degenerate, and why, readable from the back
+// of a lecture hall. Carries the `verdict` test hook.
+import { effect } from "@preact/signals-core";
+import type { Store } from "../state/store";
+import { describeVerdict, type VerdictTone } from "./describe";
+import { createAnnouncer } from "./announce";
+import { h, mathText, setText } from "./dom";
+
+const ICON: Record<VerdictTone, string> = { waiting: "…", inside: "✓", outside: "✗", none: "∅", error: "!" };
+
+export function mountVerdict(store: Store, root: HTMLElement): () => void {
+  const icon = h("span", { class: "verdict-icon", "aria-hidden": "true" });
+  const headline = h("span", { class: "verdict-headline" });
+  const details = h("ul", { class: "verdict-details" });
+  const verdict = h(
+    "div",
+    { class: "verdict", "data-testid": "verdict", "data-value": "", "data-boundary": "", "data-behind": "false" },
+    h("p", { class: "verdict-line" }, icon, headline),
+    details,
+  );
+  const live = h("div", { class: "sr-only" });
+  root.replaceChildren(
+    h("h2", {}, "Verdict", h("span", { class: "updating", "aria-hidden": "true" }, "updating…")),
+    verdict,
+    live,
+  );
+  const announcer = createAnnouncer(live);
+
+  let lastDetails = "";
+  const stop = effect(() => {
+    const result = store.result.value;
+    const view = describeVerdict(result, store.engine.value);
+    verdict.dataset.value = view.status;
+    verdict.dataset.boundary = view.boundary;
+    verdict.dataset.behind = String(view.behind);
+    verdict.dataset.scene = result ? JSON.stringify(result.scene) : "";
+    verdict.dataset.tone = view.tone;
+    setText(icon, ICON[view.tone]);
+    setText(headline, view.headline);
+    const joined = view.details.join("\n");
+    if (joined !== lastDetails) {
+      lastDetails = joined;
+      details.replaceChildren(...view.details.map((d) => h("li", {}, ...(view.tone === "error" ? [d] : mathText(d)))));
+    }
+    if (view.announce) announcer.say(view.announce);
+  });
+  return () => {
+    stop();
+    announcer.dispose();
+    root.replaceChildren();
+  };
+}
