@@ -37,7 +37,9 @@ async function fetchWheel(fileName, version) {
   if (mirror) {
     const source = path.resolve(process.cwd(), mirror, fileName);
     if (!(await exists(source))) {
-      fail(`PYODIDE_MIRROR=${mirror} has no ${fileName}. Point it at a folder holding that file, or unset it to download from Pyodide's CDN.`);
+      fail(
+        `PYODIDE_MIRROR=${mirror} has no ${fileName}. Point it at a folder holding that file, or unset it to download from Pyodide's CDN.`,
+      );
     }
     return { bytes: await readFile(source), from: source };
   }
@@ -46,9 +48,12 @@ async function fetchWheel(fileName, version) {
   try {
     response = await fetch(url);
   } catch (err) {
-    fail(`could not download ${url} (${err.cause?.code ?? err.message}). Offline? Set PYODIDE_MIRROR to a folder holding ${fileName}.`);
+    fail(
+      `could not download ${url} (${err.cause?.code ?? err.message}). Offline? Set PYODIDE_MIRROR to a folder holding ${fileName}.`,
+    );
   }
-  if (!response.ok) fail(`downloading ${url} answered HTTP ${response.status}. Set PYODIDE_MIRROR to a folder holding ${fileName}.`);
+  if (!response.ok)
+    fail(`downloading ${url} answered HTTP ${response.status}. Set PYODIDE_MIRROR to a folder holding ${fileName}.`);
   return { bytes: Buffer.from(await response.arrayBuffer()), from: url };
 }
 
@@ -56,11 +61,14 @@ async function installPackage(name, lock, version) {
   const entry = lock.packages[name];
   if (!entry) fail(`pyodide-lock.json has no package "${name}".`);
   const dest = path.join(outDir, entry.file_name);
-  if ((await exists(dest)) && sha256(await readFile(dest)) === entry.sha256) return `${entry.file_name} (already in place)`;
+  if ((await exists(dest)) && sha256(await readFile(dest)) === entry.sha256)
+    return `${entry.file_name} (already in place)`;
   const { bytes, from } = await fetchWheel(entry.file_name, version);
   const got = sha256(bytes);
   if (got !== entry.sha256) {
-    fail(`${entry.file_name} from ${from} has sha256 ${got}, but pyodide-lock.json (pyodide ${version}) expects ${entry.sha256}. Refusing it: fetch the official file for pyodide ${version} again.`);
+    fail(
+      `${entry.file_name} from ${from} has sha256 ${got}, but pyodide-lock.json (pyodide ${version}) expects ${entry.sha256}. Refusing it: fetch the official file for pyodide ${version} again.`,
+    );
   }
   // Write then rename, so an interrupted install never leaves a half file that looks complete.
   await writeFile(`${dest}.part`, bytes);
@@ -69,7 +77,8 @@ async function installPackage(name, lock, version) {
 }
 
 async function main() {
-  if (!(await exists(path.join(pkgDir, "package.json")))) fail("node_modules/pyodide is missing: run `npm install` first.");
+  if (!(await exists(path.join(pkgDir, "package.json"))))
+    fail("node_modules/pyodide is missing: run `npm install` first.");
   const { version } = JSON.parse(await readFile(path.join(pkgDir, "package.json"), "utf8"));
   const lock = JSON.parse(await readFile(path.join(pkgDir, "pyodide-lock.json"), "utf8"));
   await mkdir(outDir, { recursive: true });

@@ -63,7 +63,12 @@ describe("SolverClient", () => {
     expect(t.engine.at(-1)?.state).toBe("loading");
     t.ready();
     expect(t.engine.at(-1)).toMatchObject({ state: "ready", versions: { numpy: "2.4.3" } });
-    expect(t.worker().solves().map((m) => m.scene)).toEqual([at(1)]);
+    expect(
+      t
+        .worker()
+        .solves()
+        .map((m) => m.scene),
+    ).toEqual([at(1)]);
   });
 
   it("keeps at most one request in flight and lets the latest scene win", () => {
@@ -72,7 +77,12 @@ describe("SolverClient", () => {
     for (let i = 0; i < 1000; i++) t.client.solve(at(i));
     expect(t.worker().solves()).toHaveLength(1); // only the first went out
     t.worker().answerLast();
-    expect(t.worker().solves().map((m) => m.scene)).toEqual([at(0), at(999)]);
+    expect(
+      t
+        .worker()
+        .solves()
+        .map((m) => m.scene),
+    ).toEqual([at(0), at(999)]);
     t.worker().answerLast();
     expect(t.results.map((r) => r.scene)).toEqual([at(0), at(999)]);
     expect(t.worker().solves()).toHaveLength(2); // nothing queued behind
@@ -114,7 +124,12 @@ describe("SolverClient", () => {
     expect(t.engine.at(-1)).toMatchObject({ state: "loading" });
     expect((t.engine.at(-1) as { stage: string }).stage).toContain("boom");
     t.ready();
-    expect(t.worker().solves().map((m) => m.scene)).toEqual([at(2)]);
+    expect(
+      t
+        .worker()
+        .solves()
+        .map((m) => m.scene),
+    ).toEqual([at(2)]);
   });
 
   it("re-solves the in-flight scene after a crash when nothing newer waits", () => {
@@ -123,7 +138,12 @@ describe("SolverClient", () => {
     t.client.solve(at(1));
     t.worker().onerror?.({ message: "boom" } as ErrorEvent);
     t.ready();
-    expect(t.worker().solves().map((m) => m.scene)).toEqual([at(1)]);
+    expect(
+      t
+        .worker()
+        .solves()
+        .map((m) => m.scene),
+    ).toEqual([at(1)]);
   });
 
   it("stops a solve that runs too long and restarts", () => {

@@ -17,7 +17,10 @@ const LABELS: Record<HandleName, string> = {
 };
 const AXES = ["x", "y", "z"] as const;
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Record<string, unknown> = {}): HTMLElementTagNameMap[K] {
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  props: Record<string, unknown> = {},
+): HTMLElementTagNameMap[K] {
   return Object.assign(document.createElement(tag), props);
 }
 
@@ -61,7 +64,9 @@ export function mountCoordinates(container: HTMLElement, store: Store): () => vo
         const current = store.scene.value[name];
         if (!Number.isFinite(value)) {
           input.setAttribute("aria-invalid", "true");
-          showError(`${name} ${axis}: “${input.value.slice(0, 40)}” is not a finite number; kept ${exactNumber(current[i]!)}.`);
+          showError(
+            `${name} ${axis}: “${input.value.slice(0, 40)}” is not a finite number; kept ${exactNumber(current[i]!)}.`,
+          );
           return;
         }
         const next = [...current] as [number, number, number];

@@ -118,7 +118,9 @@ export class SolverClient {
     const id = this.nextId++;
     this.inFlight = { id, scene };
     this.lastSent = scene;
-    this.arm(this.solveTimeoutMs, () => this.crashed(this.worker, `Python did not answer within ${this.solveTimeoutMs / 1000} s`));
+    this.arm(this.solveTimeoutMs, () =>
+      this.crashed(this.worker, `Python did not answer within ${this.solveTimeoutMs / 1000} s`),
+    );
     this.worker.postMessage({ type: "solve", id, scene });
   }
 

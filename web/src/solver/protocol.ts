@@ -11,8 +11,7 @@ export interface SolverSource {
 }
 
 export type ToWorker =
-  | { type: "init"; indexURL: string; sources: SolverSource[] }
-  | { type: "solve"; id: number; scene: Scene };
+  { type: "init"; indexURL: string; sources: SolverSource[] } | { type: "solve"; id: number; scene: Scene };
 
 export type FromWorker =
   | { type: "progress"; stage: string; progress: number }

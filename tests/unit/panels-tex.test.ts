@@ -1,0 +1,156 @@
+import { describe, expect, it } from "vitest";
+import katex from "katex";
+import { COLORS } from "../../web/src/state/palette";
+import type { Intersection } from "../../web/src/state/result";
+import {
+  paint,
+  texColumn,
+  texDeterminant,
+  texEdges,
+  texInverse,
+  texMatrix,
+  texNumericSystem,
+  texPointAlphaFormula,
+  texPointUVFormula,
+  texPointValue,
+  texRearranged,
+  texSolution,
+  texSolutionSymbolic,
+  texSymbolicSystem,
+  texTuple,
+} from "../../web/src/panels/tex";
+
+// The default scene's answer: v1 = 0, v2 = (2,0,0), v3 = (0,2,0), P = (0.5,0.5,1.5), r = (0.1,0.1,−1).
+const hit: Intersection = {
+  status: "inside",
+  alpha: 1.5,
+  u: 0.325,
+  v: 0.325,
+  matrix: [
+    [-0.1, 2, 0],
+    [-0.1, 0, 2],
+    [1, 0, 0],
+  ],
+  rhs: [0.5, 0.5, 1.5],
+  det: 4,
+  inverse: [
+    [0, 0, 1],
+    [0.5, 0, 0.05],
+    [0, 0.5, 0.05],
+  ],
+  cond: 3.1622776601683795,
+  e12: [2, 0, 0],
+  e13: [0, 2, 0],
+  normal: [0, 0, 4],
+  point: [0.65, 0.65, 0],
+  point_uv: [0.65, 0.65, 0],
+  behind: false,
+  boundary: null,
+};
+const parallel: Intersection = {
+  ...hit,
+  status: "parallel",
+  alpha: null,
+  u: null,
+  v: null,
+  det: 0,
+  inverse: null,
+  cond: null,
+  point: null,
+  point_uv: null,
+};
+
+/** KaTeX must accept every string the panels build (throwOnError: true here). */
+const parses = (tex: string) =>
+  expect(() => katex.renderToString(tex, { throwOnError: true, displayMode: true })).not.toThrow();
+
+describe("panels TeX builders", () => {
+  it("all parse in KaTeX, for a hit and for the parallel case", () => {
+    for (const x of [hit, parallel]) {
+      for (const tex of [
+        texSymbolicSystem(),
+        texRearranged(),
+        texEdges(x),
+        texNumericSystem(x),
+        texInverse(x),
+        texDeterminant(x),
+        texSolutionSymbolic(),
+        texSolution(x),
+        texPointAlphaFormula(),
+        texPointUVFormula(),
+        texPointValue(x.point),
+      ])
+        parses(tex);
+    }
+  });
+
+  it("writes the lecture's system with coloured columns −r, e12, e13", () => {
+    const tex = texSymbolicSystem();
+    expect(tex).toContain(`-${paint("r", "\\vec{r}")}`);
+    expect(tex).toContain(paint("e12", "\\vec{e}_{12}"));
+    expect(tex).toContain(paint("e13", "\\vec{e}_{13}"));
+    expect(tex).toContain("\\alpha \\\\ u \\\\ v");
+    expect(tex).toContain("\\vec{P}");
+    expect(tex).toContain("\\vec{v}_1");
+  });
+
+  it("colours the numeric matrix by column and formats numbers with texNumber", () => {
+    const tex = texMatrix(hit.matrix, ["r", "e12", "e13"]);
+    expect(tex).toBe(
+      "\\begin{bmatrix} " +
+        [
+          [-0.1, 2, 0],
+          [-0.1, 0, 2],
+          [1, 0, 0],
+        ]
+          .map((row) => row.map((x, j) => paint((["r", "e12", "e13"] as const)[j]!, String(x))).join(" & "))
+          .join(" \\\\ ") +
+        " \\end{bmatrix}",
+    );
+    expect(tex).toContain(`{\\color{${COLORS.r}}-0.1}`);
+  });
+
+  it("folds −0 and uses ×10^k for tiny and huge numbers", () => {
+    expect(texColumn([-0, 1.5e-7, 123456])).toBe(
+      "\\begin{bmatrix} 0 \\\\ 1.5{\\times}10^{-7} \\\\ 1.235{\\times}10^{5} \\end{bmatrix}",
+    );
+    expect(texTuple([2, 0, -1])).toBe("(2,\\, 0,\\, -1)");
+  });
+
+  it("shows e12, e13 and n = e12 × e13 with numbers in their colours", () => {
+    const tex = texEdges(hit);
+    expect(tex).toContain(paint("e12", "(2,\\, 0,\\, 0)"));
+    expect(tex).toContain(paint("e13", "(0,\\, 2,\\, 0)"));
+    expect(tex).toContain(paint("n", "(0,\\, 0,\\, 4)"));
+    expect(tex).toContain("\\times");
+  });
+
+  it("shows the inverse, or that there is none because det = 0", () => {
+    expect(texInverse(hit)).toContain("^{-1} = \\begin{bmatrix} 0 & 0 & 1 \\\\ 0.5 & 0 & 0.05");
+    expect(texInverse(parallel)).toContain("\\text{does not exist: } \\det = 0");
+    expect(texInverse({ inverse: null, det: 1e-18 })).toContain("\\det = 1{\\times}10^{-18} \\approx 0");
+  });
+
+  it("gives det = −r · n, and the condition number only when Python sent one", () => {
+    expect(texDeterminant(hit)).toContain("\\cdot");
+    expect(texDeterminant(hit)).toContain("= 4");
+    expect(texDeterminant(hit)).toContain("\\kappa = 3.162");
+    expect(texDeterminant(parallel)).not.toContain("kappa");
+  });
+
+  it("writes the solution as inverse × rhs = [α u v] with Python's numbers", () => {
+    const tex = texSolution(hit);
+    expect(tex.startsWith("= \\begin{bmatrix} 0 & 0 & 1")).toBe(true);
+    expect(tex).toContain(
+      "\\begin{bmatrix} 0.5 \\\\ 0.5 \\\\ 1.5 \\end{bmatrix} = \\begin{bmatrix} 1.5 \\\\ 0.325 \\\\ 0.325",
+    );
+    expect(texSolution(parallel)).toContain("no solution");
+  });
+
+  it("writes the crossing point both ways, in the point's colour", () => {
+    expect(texPointAlphaFormula()).toContain("\\alpha\\,");
+    expect(texPointUVFormula()).toContain("\\vec{v}_1 + u\\,");
+    expect(texPointValue([0.65, 0.65, 0])).toContain(paint("point", "0.65"));
+    expect(texPointValue(null)).toBe("= \\text{—}");
+  });
+});
