@@ -1,11 +1,11 @@
 import { defineConfig } from "@playwright/test";
-import { existsSync } from "node:fs";
-
 // Debian's Chromium when present (these machines cannot download Playwright's own browser).
-const executablePath = process.env.CHROMIUM_PATH ?? (existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined);
-const PORT = 4173;
+import { args, executablePath } from "./scripts/chromium.mjs";
+// E2E_PORT lets two checkouts test side by side without reusing each other's server.
+const PORT = Number(process.env.E2E_PORT ?? 4173);
+const SUBPATH_PORT = PORT + 1;
 /** A second server for the same build under a sub-path, as a course site would host it. */
-export const SUBPATH_URL = "http://127.0.0.1:4174/course/raytri-lab/";
+export const SUBPATH_URL = `http://127.0.0.1:${SUBPATH_PORT}/course/raytri-lab/`;
 
 export default defineConfig({
   testDir: "tests/e2e",
@@ -18,20 +18,7 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 800 },
-    launchOptions: {
-      executablePath,
-      args: [
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
-        // WebGL through SwiftShader, since headless machines have no GPU.
-        "--use-angle=swiftshader",
-        "--enable-unsafe-swiftshader",
-      ],
-    },
+    launchOptions: { executablePath, args },
   },
   // The built site, as a user gets it (npm test builds first).
   webServer: [
@@ -42,7 +29,7 @@ export default defineConfig({
       timeout: 30_000,
     },
     {
-      command: "node tests/e2e/serve-subpath.mjs 4174 /course/raytri-lab/",
+      command: `node tests/e2e/serve-subpath.mjs ${SUBPATH_PORT} /course/raytri-lab/`,
       url: SUBPATH_URL,
       reuseExistingServer: !process.env.CI,
       timeout: 30_000,

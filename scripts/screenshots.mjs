@@ -4,7 +4,8 @@
 //   node scripts/screenshots.mjs [baseURL] [hash ...]     → test-results/screenshots/*.png
 //   node scripts/screenshots.mjs --readme                  → also public/screenshot.png
 import { chromium } from "playwright-core";
-import { existsSync, mkdirSync, copyFileSync } from "node:fs";
+import { mkdirSync, copyFileSync } from "node:fs";
+import { args as chromiumArgs, executablePath } from "./chromium.mjs";
 
 const args = process.argv.slice(2);
 const readme = args.includes("--readme");
@@ -15,19 +16,7 @@ const sizes = { desktop: { width: 1280, height: 800 }, phone: { width: 390, heig
 const out = "test-results/screenshots";
 mkdirSync(out, { recursive: true });
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH ?? (existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined),
-  args: [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--use-angle=swiftshader",
-    "--enable-unsafe-swiftshader",
-  ],
-});
+const browser = await chromium.launch({ executablePath, args: chromiumArgs });
 for (const [i, hash] of hashes.entries()) {
   for (const [name, viewport] of Object.entries(sizes)) {
     const page = await browser.newPage({ viewport, deviceScaleFactor: name === "phone" ? 2 : 1 });

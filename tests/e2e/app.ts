@@ -73,3 +73,12 @@ export function cramer(s: Scene): { alpha: number; u: number; v: number } {
 export function expectClose(actual: number, expected: number, tol = 1e-9): void {
   expect(Math.abs(actual - expected)).toBeLessThanOrEqual(tol * Math.max(1, Math.abs(expected)));
 }
+
+/** Waits for Python's answer to the current scene and checks α, u, v against Cramer's rule. */
+export async function expectPythonMatches(page: Page): Promise<void> {
+  const expected = cramer(await settledScene(page));
+  const got = await numbers(page);
+  expectClose(got.alpha, expected.alpha);
+  expectClose(got.u, expected.u);
+  expectClose(got.v, expected.v);
+}

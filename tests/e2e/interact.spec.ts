@@ -1,6 +1,6 @@
 // Real input: pointer drags in the 3D view, the keyboard, typed coordinates.
 import { expect, test, type Page } from "@playwright/test";
-import { cramer, currentScene, expectClose, numbers, openApp, pageErrors, settledScene, type Vec3 } from "./app";
+import { currentScene, expectPythonMatches, numbers, openApp, pageErrors, settledScene, type Vec3 } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -20,15 +20,6 @@ async function drag(page: Page, name: Handle, dx: number, dy: number, steps = 12
   await page.mouse.down();
   for (let i = 1; i <= steps; i++) await page.mouse.move(start.x + (dx * i) / steps, start.y + (dy * i) / steps);
   await page.mouse.up();
-}
-
-async function expectPythonMatches(page: Page): Promise<void> {
-  const scene = await settledScene(page);
-  const expected = cramer(scene);
-  const got = await numbers(page);
-  expectClose(got.alpha, expected.alpha);
-  expectClose(got.u, expected.u);
-  expectClose(got.v, expected.v);
 }
 
 test("dragging a vertex with the mouse moves it and Python's α, u, v follow", async ({ page }) => {

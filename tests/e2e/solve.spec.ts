@@ -1,17 +1,12 @@
 // The page shows Python's answers: permalinks, boundary cases and explanations.
 import { expect, test } from "@playwright/test";
-import { cramer, expectClose, hashOf, numbers, openApp, pageErrors, settledScene, value } from "./app";
+import { expectPythonMatches, hashOf, numbers, openApp, pageErrors, settledScene, value } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
 test("loads, reaches engine ready and shows the default scene's answer", async ({ page }) => {
   await openApp(page);
-  const scene = await settledScene(page);
-  const expected = cramer(scene);
-  const got = await numbers(page);
-  expectClose(got.alpha, expected.alpha);
-  expectClose(got.u, expected.u);
-  expectClose(got.v, expected.v);
+  await expectPythonMatches(page);
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "inside");
   await expect(page.getByTestId("engine")).toContainText(/numpy 2\.4\.3/);
 });

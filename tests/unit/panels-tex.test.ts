@@ -2,6 +2,7 @@ import { describe, expect, it } from "vitest";
 import katex from "katex";
 import { COLORS } from "../../web/src/state/palette";
 import type { Intersection } from "../../web/src/state/result";
+import { DEFAULT_ANSWER } from "./fixtures";
 import {
   paint,
   texColumn,
@@ -20,33 +21,8 @@ import {
   texTuple,
 } from "../../web/src/panels/tex";
 
-// The default scene's answer: v1 = 0, v2 = (2,0,0), v3 = (0,2,0), P = (0.5,0.5,1.5), r = (0.1,0.1,−1).
-const hit: Intersection = {
-  status: "inside",
-  alpha: 1.5,
-  u: 0.325,
-  v: 0.325,
-  matrix: [
-    [-0.1, 2, 0],
-    [-0.1, 0, 2],
-    [1, 0, 0],
-  ],
-  rhs: [0.5, 0.5, 1.5],
-  det: 4,
-  inverse: [
-    [0, 0, 1],
-    [0.5, 0, 0.05],
-    [0, 0.5, 0.05],
-  ],
-  cond: 3.1622776601683795,
-  e12: [2, 0, 0],
-  e13: [0, 2, 0],
-  normal: [0, 0, 4],
-  point: [0.65, 0.65, 0],
-  point_uv: [0.65, 0.65, 0],
-  behind: false,
-  boundary: null,
-};
+// Python's answer for the default scene: v1 = 0, v2 = (2,0,0), v3 = (0,2,0), P = (0.5,0.5,1.5), r = (0.1,0.1,−1).
+const hit: Intersection = DEFAULT_ANSWER.intersect;
 const parallel: Intersection = {
   ...hit,
   status: "parallel",
@@ -134,7 +110,7 @@ describe("panels TeX builders", () => {
   it("gives det = −r · n, and the condition number only when Python sent one", () => {
     expect(texDeterminant(hit)).toContain("\\cdot");
     expect(texDeterminant(hit)).toContain("= 4");
-    expect(texDeterminant(hit)).toContain("\\kappa = 3.162");
+    expect(texDeterminant(hit)).toContain("\\kappa = 2.013");
     expect(texDeterminant(parallel)).not.toContain("kappa");
   });
 

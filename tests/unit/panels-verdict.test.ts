@@ -1,38 +1,10 @@
 import { describe, expect, it } from "vitest";
+import { answerWith } from "./fixtures";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
-import type { Intersection, Result } from "../../web/src/state/result";
 import { DEGENERATE_TEXT, PARALLEL_TEXT, describeVerdict } from "../../web/src/panels/describe";
 import { failures, insideChecks } from "../../web/src/panels/checks";
 
-const base: Intersection = {
-  status: "inside",
-  alpha: 1.5,
-  u: 0.325,
-  v: 0.325,
-  matrix: [
-    [-0.1, 2, 0],
-    [-0.1, 0, 2],
-    [1, 0, 0],
-  ],
-  rhs: [0.5, 0.5, 1.5],
-  det: 4,
-  inverse: null,
-  cond: null,
-  e12: [2, 0, 0],
-  e13: [0, 2, 0],
-  normal: [0, 0, 4],
-  point: [0.65, 0.65, 0],
-  point_uv: [0.65, 0.65, 0],
-  behind: false,
-  boundary: null,
-};
-const answer = (x: Partial<Intersection>): Result => ({
-  ok: true,
-  intersect: { ...base, ...x },
-  closest: { status: "ok", distance: 0, closest: null, foot: null, alpha: null, u: null, v: null, region: null },
-  scene: DEFAULT_SCENE,
-  ms: 1,
-});
+const answer = answerWith;
 
 describe("insideChecks", () => {
   it("shows each inequality with the live value and whether it holds", () => {

@@ -22,6 +22,8 @@ export interface Intersection {
   point_uv: Vec3 | null;
   behind: boolean;
   boundary: Boundary | null;
+  /** Python's rounding bounds on α, u, v: the inside test allows this much below 0 or above 1. */
+  tolerance: Vec3 | null;
 }
 
 export interface ClosestPoint {

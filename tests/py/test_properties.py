@@ -1,0 +1,195 @@
+"""Property tests of raytri.intersect against exact rational arithmetic (Cramer's rule).
+
+``exact.solve`` gives the true α, u, v of the float inputs (Fraction(x) is exact), so the
+numpy answer can be judged without trusting numpy: its error must be within the reported
+tolerance and within a condition-number bound, the inside/outside verdict must agree wherever
+the exact point is clear of the boundary, and rays aimed exactly at a vertex or an edge must
+come out inside with that vertex or edge named.
+"""
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from exact import inside, solve
+from raytri import intersect
+from raytri.tolerance import EPS
+
+# Magnitudes below 1e-30 become 0, so that no edge is shorter than the supported 1e-75.
+real = st.floats(-100, 100).map(lambda x: 0.0 if abs(x) < 1e-30 else x)
+# Decimals such as 0.1 or -3.7, which binary floats cannot represent exactly.
+decimal = st.integers(-100, 100).map(lambda k: k / 10)
+integer = st.integers(-20, 20).map(float)
+
+
+def vectors(numbers):
+    """Strategy for a 3-vector of the given numbers."""
+    return st.tuples(numbers, numbers, numbers).map(np.array)
+
+
+def scenes(numbers):
+    """Strategy for (P, r, v1, v2, v3) with r non-zero."""
+    r = vectors(numbers).filter(lambda x: x.any())
+    return st.tuples(vectors(numbers), r, vectors(numbers), vectors(numbers), vectors(numbers))
+
+
+def solved(P, r, v1, v2, v3):
+    """Intersect, keeping only scenes that have a solution (not parallel or degenerate)."""
+    hit = intersect(P, r, v1, v2, v3)
+    assume(hit.status in ("inside", "outside"))
+    return hit
+
+
+def error_bounds(hit):
+    """Return a condition-number bound on the error of (α, u, v), one for each.
+
+    The solver computes x = X b with X the computed inverse; X is off by about
+    EPS * cond * |inverse|, so x is off by at most a small multiple of
+    EPS * cond * |inverse| * |b| (2-norms), plus the rounding of the product itself.
+    """
+    inverse = np.array(hit.inverse)
+    size = np.linalg.norm(inverse, 2) * np.linalg.norm(hit.rhs)
+    return np.full(3, 32 * EPS * (hit.cond + 3) * size)
+
+
+@settings(max_examples=400)
+@given(scenes(real) | scenes(integer) | scenes(decimal))
+def test_solution_matches_exact_cramer(scene):
+    hit = solved(*scene)
+    exact = solve(*scene)
+    assert exact is not None  # a solved system is not singular
+    got = (hit.alpha, hit.u, hit.v)
+    for name, value, true, tol, bound in zip(
+        "αuv", got, exact, hit.tolerance, error_bounds(hit), strict=True
+    ):
+        error = abs(Fraction(value) - true)
+        assert error <= Fraction(tol), f"{name}: error {float(error):.3g} > tolerance {tol:.3g}"
+        assert error <= Fraction(bound), f"{name}: error {float(error):.3g} > cond bound"
+
+
+@settings(max_examples=400)
+@given(scenes(real) | scenes(integer) | scenes(decimal))
+def test_verdict_matches_exact_away_from_the_boundary(scene):
+    hit = solved(*scene)
+    _, u, v = solve(*scene)
+    _, tol_u, tol_v = (Fraction(t) for t in hit.tolerance)
+    if inside(u, v):
+        # Never a false miss: an exact hit, even on the boundary, is reported inside.
+        assert hit.status == "inside"
+    clearly_out = (
+        u < -2 * tol_u
+        or v < -2 * tol_v
+        or u > 1 + 2 * tol_u
+        or v > 1 + 2 * tol_v
+        or u + v > 1 + 2 * (tol_u + tol_v)
+    )
+    if clearly_out:
+        assert hit.status == "outside"
+        assert hit.boundary is None
+    if hit.status == "inside" and hit.boundary is None:
+        # Named no boundary: then the exact point is strictly inside.
+        assert u > 0
+        assert v > 0
+        assert u + v < 1
+
+
+VERTICES = ("v1", "v2", "v3")
+EDGES = {"e12": (0, 1), "e13": (0, 2), "e23": (1, 2)}
+NEAR = {"e12": {"v1", "v2"}, "e13": {"v1", "v3"}, "e23": {"v2", "v3"}}
+
+
+@settings(max_examples=300)
+@given(
+    P=vectors(integer),
+    triangle=st.tuples(vectors(integer), vectors(integer), vectors(integer)),
+    target=st.sampled_from([*VERTICES, *EDGES]),
+    t=st.sampled_from([0.25, 0.5, 0.75]),
+)
+def test_exact_vertex_and_edge_hits_are_inside_and_named(P, triangle, target, t):
+    # Integer vertices, quarter steps along edges: the target is exact, and so is r.
+    if target in VERTICES:
+        point = triangle[VERTICES.index(target)]
+    else:
+        a, b = (triangle[i] for i in EDGES[target])
+        point = a + t * (b - a)
+    r = point - P
+    assume(r.any())
+    hit = solved(P, r, *triangle)
+    assert hit.status == "inside"
+    if target in VERTICES or max(hit.tolerance) < 0.1:
+        assert hit.boundary == target
+    else:  # so ill-conditioned that a quarter step is within rounding of a vertex
+        assert hit.boundary in {target} | NEAR[target]
+
+
+@settings(max_examples=300)
+@given(scene=scenes(decimal), target=st.sampled_from(VERTICES))
+def test_rays_aimed_at_decimal_vertices_are_inside_and_named(scene, target):
+    # r = vertex − P is rounded, so the exact ray misses the vertex by a hair, and the
+    # computed u or v is often a hair below 0: still inside, with the vertex named.
+    P, _, *triangle = scene
+    r = triangle[VERTICES.index(target)] - P
+    assume(r.any())
+    hit = solved(P, r, *triangle)
+    assert (hit.status, hit.boundary) == ("inside", target)
+
+
+@settings(max_examples=200)
+@given(scene=scenes(decimal), edge=st.sampled_from(list(EDGES)), t=st.sampled_from([0.3, 0.7]))
+def test_rays_aimed_at_decimal_edges_are_inside_and_named(scene, edge, t):
+    P, _, *triangle = scene
+    a, b = (triangle[i] for i in EDGES[edge])
+    r = (a + t * (b - a)) - P
+    assume(r.any())
+    hit = solved(P, r, *triangle)
+    assert hit.status == "inside"
+    assert hit.boundary in {edge} | NEAR[edge]
+    if max(hit.tolerance) < 0.01:
+        assert hit.boundary == edge
+
+
+@settings(max_examples=200)
+@given(scene=scenes(real) | scenes(decimal), power=st.sampled_from([-60, -20, -1, 1, 20, 60]))
+def test_scaling_by_a_power_of_two_changes_nothing_dimensionless(scene, power):
+    base = intersect(*scene)
+    scaled = intersect(*(x * 2.0**power for x in scene))
+    assert (scaled.status, scaled.boundary, scaled.behind) == (
+        base.status,
+        base.boundary,
+        base.behind,
+    )
+    assert (scaled.alpha, scaled.u, scaled.v) == (base.alpha, base.u, base.v)
+
+
+@settings(max_examples=300)
+@given(scenes(real) | scenes(decimal))
+def test_both_ways_of_computing_the_crossing_agree(scene):
+    hit = solved(*scene)
+    P, r, v1, v2, v3 = scene
+    # Both points carry the solution's error, which the tolerances bound: each coordinate
+    # may be off by tol_α |r| on one side and tol_u |e12| + tol_v |e13| on the other.
+    tol_alpha, tol_u, tol_v = hit.tolerance
+    size = np.abs(P) + abs(hit.alpha) * np.abs(r) + np.abs(v1)
+    size += abs(hit.u) * np.abs(v2 - v1) + abs(hit.v) * np.abs(v3 - v1)
+    slack = tol_alpha * np.abs(r) + tol_u * np.abs(v2 - v1) + tol_v * np.abs(v3 - v1)
+    difference = np.abs(np.subtract(hit.point, hit.point_uv))
+    assert np.all(difference <= slack + 8 * EPS * size)
+
+
+@pytest.mark.parametrize("tilt", [1e-3, 1e-6, 1e-9, 1e-11])
+def test_nearly_parallel_rays_keep_their_error_within_tolerance(tilt):
+    # A ray at angle ~tilt to the plane of a triangle: cond grows like 1/tilt.
+    v1, v2, v3 = np.array([0.1, 0.2, 0.3]), np.array([1.7, 0.3, 0.1]), np.array([0.3, 1.1, 0.7])
+    n = np.cross(v2 - v1, v3 - v1)
+    n_hat = n / np.linalg.norm(n)
+    P = np.array([0.5, 0.5, 0.5]) + n_hat
+    r = (v2 - v1) / np.linalg.norm(v2 - v1) - tilt * n_hat
+    hit = intersect(P, r, v1, v2, v3)
+    assert hit.status in ("inside", "outside")
+    assert hit.cond > 0.1 / tilt
+    exact = solve(P, r, v1, v2, v3)
+    for value, true, tol in zip((hit.alpha, hit.u, hit.v), exact, hit.tolerance, strict=True):
+        assert abs(Fraction(value) - true) <= Fraction(tol)
