@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { parseHash, sceneToHash } from "../../web/src/state/hash";
+import { parseHash, toHash } from "../../web/src/state/hash";
 import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
 
 const scene: Scene = { v1: [1, 2, 3], v2: [-1.5, 0, 2.5e-3], v3: [0, 0, 1e21], P: [0.1, 0.2, 0.3], r: [0, 0, -1] };
@@ -11,9 +11,9 @@ describe("parseHash", () => {
     expect(parsed.problems).toEqual([]);
   });
 
-  it("round-trips through sceneToHash exactly", () => {
+  it("round-trips through toHash exactly", () => {
     const awkward: Scene = { ...scene, P: [0.1 + 0.2, -1 / 3, 5e-324] };
-    expect(parseHash(sceneToHash(awkward)).scene).toEqual(awkward);
+    expect(parseHash(toHash(awkward)).scene).toEqual(awkward);
   });
 
   it("reads a hand-typed exponent with + and percent-escapes", () => {
@@ -55,9 +55,9 @@ describe("parseHash", () => {
     expect(parsed.problems[0]!.length).toBeLessThan(200);
   });
 
-  it("keeps keys it does not own for later features", () => {
-    const parsed = parseHash("#P=1,1,1&step=3&mode=distance");
-    expect(parsed.extra.get("step")).toBe("3");
-    expect(sceneToHash(parsed.scene, parsed.extra)).toMatch(/&step=3&mode=distance$/);
+  it("keeps keys it does not own, after the scene and settings", () => {
+    const parsed = parseHash("#P=1,1,1&future=x%26y&step=3&mode=distance");
+    expect(parsed.extra).toEqual(new Map([["future", "x&y"]]));
+    expect(toHash(parsed.scene, parsed.settings, parsed.extra)).toMatch(/&mode=distance&step=3&future=x%26y$/);
   });
 });

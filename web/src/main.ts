@@ -12,7 +12,7 @@ import { mountPanels } from "./panels";
 
 applyPaletteToCss();
 const initial = parseHash(location.hash);
-const store = createStore(initial.scene);
+const store = createStore(initial.scene, initial.settings);
 store.notices.value = initial.problems;
 const byId = (id: string) => document.getElementById(id)!;
 

@@ -1,7 +1,8 @@
-// Scene <-> URL hash: #v1=x,y,z&v2=x,y,z&v3=x,y,z&P=x,y,z&r=x,y,z
+// Scene and Settings <-> URL hash: #v1=x,y,z&v2=x,y,z&v3=x,y,z&P=x,y,z&r=x,y,z&mode=…&step=…
 // Numbers in any form Number() reads (2.5e-3, .5, 0x10). Pure, so it is unit-tested.
 import { DEFAULT_SCENE, HANDLE_NAMES, type HandleName, type Scene, type Vec3 } from "./scene";
 import { exactNumber } from "./format";
+import { DEFAULT_SETTINGS, SETTING_KEYS, parseSettings, settingsToParams, type Settings } from "./settings";
 
 /**
  * The hash's key=value pairs. Not URLSearchParams: that reads "+" as a space, and a
@@ -30,9 +31,10 @@ const encode = (s: string): string => encodeURIComponent(s).replace(/%2C/g, ",")
 
 export interface ParsedHash {
   scene: Scene;
+  settings: Settings;
   /** One plain sentence per value that was unusable and replaced by its default. */
   problems: string[];
-  /** Keys the hash holds that are not scene values (later features read these). */
+  /** Keys the hash holds that are neither scene nor settings: kept as they are. */
   extra: Map<string, string>;
 }
 
@@ -68,14 +70,21 @@ export function parseHash(hash: string): ParsedHash {
     problems.push(`r = (0, 0, 0) is no direction; using the default ${formatDefault("r")}.`);
     scene.r = DEFAULT_SCENE.r;
   }
-  return { scene, problems, extra: params };
+  const { settings, problems: settingProblems } = parseSettings(params);
+  for (const key of SETTING_KEYS) params.delete(key);
+  return { scene, settings, problems: [...problems, ...settingProblems], extra: params };
 }
 
 const formatDefault = (name: HandleName): string => `(${DEFAULT_SCENE[name].map(exactNumber).join(", ")})`;
 
-/** The hash for a scene, with any extra keys kept after the scene values. */
-export function sceneToHash(scene: Scene, extra?: ReadonlyMap<string, string>): string {
+/** The hash for a scene and settings (only those not at their default), then any extra keys. */
+export function toHash(
+  scene: Scene,
+  settings: Settings = DEFAULT_SETTINGS,
+  extra?: ReadonlyMap<string, string>,
+): string {
   const parts = HANDLE_NAMES.map((name) => `${name}=${encode(scene[name].map(exactNumber).join(","))}`);
-  for (const [key, value] of extra ?? []) parts.push(`${encode(key)}=${encode(value)}`);
+  for (const [key, value] of [...settingsToParams(settings), ...(extra ?? [])])
+    parts.push(`${encode(key)}=${encode(value)}`);
   return `#${parts.join("&")}`;
 }

@@ -3,9 +3,12 @@
 import { signal, type Signal } from "@preact/signals-core";
 import type { EngineState, Result } from "./result";
 import type { HandleName, Scene } from "./scene";
+import { DEFAULT_SETTINGS, type Settings } from "./settings";
 
 export interface Store {
   scene: Signal<Scene>;
+  /** Mode, walkthrough step and how the page is shown; in the hash beside the scene. */
+  settings: Signal<Settings>;
   /** Python's latest answer; compare result.scene with scene to know whether it is current. */
   result: Signal<Result | null>;
   engine: Signal<EngineState>;
@@ -15,9 +18,10 @@ export interface Store {
   dragging: Signal<HandleName | null>;
 }
 
-export function createStore(scene: Scene): Store {
+export function createStore(scene: Scene, settings: Settings = DEFAULT_SETTINGS): Store {
   return {
     scene: signal(scene),
+    settings: signal(settings),
     result: signal(null),
     engine: signal({ state: "loading", stage: "Starting Python…", progress: 0 }),
     notices: signal([]),

@@ -1,0 +1,129 @@
+// The page's settings beside the Scene: the mode, the walkthrough step and how the page is
+// shown (presenter, embedded, locked handles). They live in the hash with the scene
+// (#…&mode=distance&step=3&present=1) and are validated here, once.
+import { HANDLE_NAMES, type HandleName } from "./scene";
+
+export const MODES = ["ray", "distance", "fan"] as const;
+export type Mode = (typeof MODES)[number];
+export const THEMES = ["light", "dark"] as const;
+export type Theme = (typeof THEMES)[number];
+
+/** The largest ray fan (mode=fan). */
+export const MAX_RAYS = 100_000;
+
+export interface Settings {
+  /** ray: one ray P + αr; distance: point-to-triangle distance (r = n̂); fan: many rays from P. */
+  mode: Mode;
+  /** The walkthrough step shown (0-based), or null when the walkthrough is closed. */
+  step: number | null;
+  /** Presenter mode for a projector. */
+  present: boolean;
+  /** Embedded in a course page: only the scene and the results. */
+  embed: boolean;
+  /** Handles the user may not move (an embedding page's choice). */
+  lock: readonly HandleName[];
+  /** The only parent origin an embedded page talks to, or null for any. */
+  origin: string | null;
+  /** Which panels an embedded page shows, or null for the default set. */
+  panels: readonly string[] | null;
+  /** A named scene from the cases gallery, or null. */
+  preset: string | null;
+  /** The number of rays in the fan (mode=fan). */
+  rays: number;
+  /** A theme chosen by the user, or null to follow prefers-color-scheme. */
+  theme: Theme | null;
+}
+
+export const DEFAULT_SETTINGS: Settings = {
+  mode: "ray",
+  step: null,
+  present: false,
+  embed: false,
+  lock: [],
+  origin: null,
+  panels: null,
+  preset: null,
+  rays: 1000,
+  theme: null,
+};
+
+export const SETTING_KEYS = Object.keys(DEFAULT_SETTINGS) as (keyof Settings)[];
+
+/** A parsed value, or the reason the text is unusable. */
+type Parsed<T> = { value: T } | { error: string };
+type Parser<K extends keyof Settings> = (raw: string) => Parsed<Settings[K]>;
+
+const ok = <T>(value: T): Parsed<T> => ({ value });
+const fail = (error: string): Parsed<never> => ({ error });
+
+const oneOf =
+  <T extends string>(values: readonly T[]) =>
+  (raw: string): Parsed<T> =>
+    (values as readonly string[]).includes(raw) ? ok(raw as T) : fail(`is not one of ${values.join(", ")}`);
+
+const flag = (raw: string): Parsed<boolean> =>
+  ["1", "true", ""].includes(raw) ? ok(true) : ["0", "false"].includes(raw) ? ok(false) : fail("is not 1 or 0");
+
+const integer =
+  (min: number, max: number) =>
+  (raw: string): Parsed<number> => {
+    const n = Number(raw);
+    return raw.trim() !== "" && Number.isInteger(n) && n >= min && n <= max
+      ? ok(n)
+      : fail(`is not a whole number from ${min} to ${max}`);
+  };
+
+const list = (raw: string): string[] => raw.split(",").filter(Boolean);
+
+const PARSERS: { [K in keyof Settings]: Parser<K> } = {
+  mode: oneOf(MODES),
+  step: integer(0, 99),
+  present: flag,
+  embed: flag,
+  lock: (raw) => {
+    const bad = list(raw).find((n) => !(HANDLE_NAMES as readonly string[]).includes(n));
+    return bad === undefined ? ok(list(raw) as HandleName[]) : fail(`is not a list of ${HANDLE_NAMES.join(", ")}`);
+  },
+  origin: (raw) => {
+    try {
+      const { origin } = new URL(raw);
+      return origin === "null" ? fail("is not an http(s) origin") : ok(origin);
+    } catch {
+      return fail("is not an origin such as https://lms.example.edu");
+    }
+  },
+  panels: (raw) => ok(list(raw)),
+  preset: (raw) => (/^[a-z0-9-]{1,40}$/.test(raw) ? ok(raw) : fail("is not a case name")),
+  rays: integer(1, MAX_RAYS),
+  theme: oneOf(THEMES),
+};
+
+/** Reads the settings from the hash's parameters; every unusable value is named in `problems`. */
+export function parseSettings(params: ReadonlyMap<string, string>): { settings: Settings; problems: string[] } {
+  const settings: Record<string, unknown> = { ...DEFAULT_SETTINGS };
+  const problems: string[] = [];
+  for (const key of SETTING_KEYS) {
+    const raw = params.get(key);
+    if (raw === undefined) continue;
+    const parsed = PARSERS[key](raw);
+    if ("value" in parsed) settings[key] = parsed.value;
+    else problems.push(`${key} “${raw.length > 40 ? `${raw.slice(0, 40)}…` : raw}” ${parsed.error}; ignored.`);
+  }
+  return { settings: settings as unknown as Settings, problems };
+}
+
+/** The hash parameters for the settings that differ from the defaults, in a stable order. */
+export function settingsToParams(settings: Settings): [string, string][] {
+  const params: [string, string][] = [];
+  for (const key of SETTING_KEYS) {
+    const value = settings[key];
+    if (JSON.stringify(value) === JSON.stringify(DEFAULT_SETTINGS[key])) continue;
+    if (value === null) continue;
+    const text = typeof value === "boolean" ? "1" : Array.isArray(value) ? value.join(",") : String(value);
+    params.push([key, text]);
+  }
+  return params;
+}
+
+export const sameSettings = (a: Settings, b: Settings): boolean =>
+  SETTING_KEYS.every((key) => JSON.stringify(a[key]) === JSON.stringify(b[key]));
