@@ -11,17 +11,19 @@ export interface Shortcut {
 
 const shortcuts: Shortcut[] = [];
 
-/** Targets that use the keys themselves: text boxes, code editors, the focused handle names. */
-function ownsKeys(target: EventTarget | null): boolean {
+/** Text boxes and code editors use every key; a focused handle name uses the arrows. */
+function ownsKey(target: EventTarget | null, key: string): boolean {
   if (!(target instanceof Element)) return false;
-  return Boolean(target.closest("input, textarea, select, [contenteditable], .cm-editor, .handle-name"));
+  if (target.closest("input, textarea, select, [contenteditable], .cm-editor")) return true;
+  return key.startsWith("Arrow") && Boolean(target.closest(".handle-name"));
 }
 
 const matches = (shortcut: Shortcut, event: KeyboardEvent) =>
   shortcut.keys.some((key) => (key.length === 1 ? key.toLowerCase() === event.key.toLowerCase() : key === event.key));
 
 function onKeyDown(event: KeyboardEvent): void {
-  if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || ownsKeys(event.target)) return;
+  if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || ownsKey(event.target, event.key))
+    return;
   const shortcut = shortcuts.find((s) => matches(s, event));
   if (!shortcut) return;
   event.preventDefault();
