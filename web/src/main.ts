@@ -9,6 +9,7 @@ import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
 import { mountPanels } from "./panels";
+import { mountLesson } from "./lesson";
 
 applyPaletteToCss();
 const initial = parseHash(location.hash);
@@ -31,6 +32,17 @@ mountPanels(
 );
 mountCoordinates(byId("handles-panel"), store);
 mountNotices(byId("notices"), store);
+mountLesson(store, view, solver, {
+  tabs: byId("lesson-tabs"),
+  walkthrough: byId("walkthrough-panel"),
+  gallery: byId("gallery-panel"),
+  python: byId("python-panel"),
+  exercise: byId("exercise-panel"),
+  uvInset: byId("uv-panel"),
+  distance: byId("distance-panel"),
+  modeSwitch: byId("mode-switch"),
+  stage: byId("stage"),
+});
 syncHash(store);
 
 // Test and debugging hook: the store (read-only use), the view's projection, the solver client.

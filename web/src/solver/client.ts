@@ -23,6 +23,21 @@ interface InFlight {
   scene: Scene;
 }
 
+/** How a request to run edited solver files ended. */
+export type LoadOutcome =
+  | { ok: true }
+  /** Python refused the files (syntax or runtime error); the last good solver keeps running. */
+  | { ok: false; traceback: string }
+  /** The worker was stopped (too slow, or crashed) and restarted with the shipped solver. */
+  | { ok: false; stopped: string };
+
+interface LoadRequest {
+  id: number;
+  files: Record<string, string>;
+  scene: Scene;
+  resolve: (outcome: LoadOutcome) => void;
+}
+
 export class SolverClient {
   private worker: WorkerLike | null = null;
   private ready = false;
@@ -32,6 +47,10 @@ export class SolverClient {
   private lastSent: Scene | null = null;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private restarts: number[] = [];
+  /** Edited solver files waiting to be sent, or sent and not yet answered. */
+  private load: LoadRequest | null = null;
+  private loadSent = false;
+  private stopReason = "";
   private readonly solveTimeoutMs: number;
   private readonly startTimeoutMs: number;
   private readonly maxRestarts: number;
@@ -51,12 +70,53 @@ export class SolverClient {
 
   /** Start a fresh worker (the Retry button, or after a crash); the latest scene is re-solved. */
   restart(stage = "Restarting Python…"): void {
-    if (this.inFlight && !this.pending) this.pending = this.inFlight.scene;
+    // The new worker may run another solver (the shipped one): solve the latest scene again.
+    this.pending ??= this.inFlight?.scene ?? this.lastSent;
     this.boot(stage);
   }
 
   dispose(): void {
     this.stopWorker();
+  }
+
+  /**
+   * Run edited solver files instead of the current ones (the Python tab). They are tried on
+   * `scene` first; a watchdog stops a solver that never returns (the worker restarts with the
+   * shipped solver). On success the latest scene is solved again with the new solver.
+   */
+  loadSolver(files: Record<string, string>, scene: Scene): Promise<LoadOutcome> {
+    this.load?.resolve({ ok: false, stopped: "replaced by a newer edit" });
+    return new Promise((resolve) => {
+      this.load = { id: this.nextId++, files, scene, resolve };
+      this.loadSent = false;
+      this.pump();
+    });
+  }
+
+  private sendLoad(): boolean {
+    if (!this.load || this.loadSent || !this.worker) return false;
+    this.loadSent = true;
+    const { id, files, scene } = this.load;
+    this.arm(this.solveTimeoutMs, () =>
+      this.crashed(this.worker, `the solver did not return within ${this.solveTimeoutMs / 1000} s`),
+    );
+    this.worker.postMessage({ type: "load", id, files, scene });
+    return true;
+  }
+
+  private loaded(message: Extract<FromWorker, { type: "loaded" }>): void {
+    if (!this.load || message.id !== this.load.id) return;
+    this.clearTimer();
+    const { resolve } = this.load;
+    this.load = null;
+    this.loadSent = false;
+    if (message.ok) {
+      // Solve the latest scene again, with the new solver.
+      this.pending = this.pending ?? this.lastSent;
+      this.lastSent = null;
+    }
+    resolve(message.ok ? { ok: true } : { ok: false, traceback: message.traceback });
+    this.pump();
   }
 
   private boot(stage: string): void {
@@ -73,6 +133,12 @@ export class SolverClient {
 
   private stopWorker(): void {
     this.clearTimer();
+    if (this.load && this.loadSent) {
+      // A fresh worker starts with the shipped solver: the edit is dropped, not retried.
+      this.load.resolve({ ok: false, stopped: this.stopReason || "Python was restarted" });
+      this.load = null;
+      this.loadSent = false;
+    }
     if (this.worker) {
       this.worker.onmessage = this.worker.onerror = this.worker.onmessageerror = null;
       this.worker.terminate();
@@ -98,6 +164,9 @@ export class SolverClient {
       case "failed":
         this.fail(message.message);
         break;
+      case "loaded":
+        this.loaded(message);
+        break;
       case "answer": {
         if (!this.inFlight || message.id !== this.inFlight.id) return;
         this.clearTimer();
@@ -111,7 +180,9 @@ export class SolverClient {
   }
 
   private pump(): void {
-    if (!this.ready || this.inFlight || !this.pending || !this.worker) return;
+    if (!this.ready || this.inFlight || this.loadSent || !this.worker) return;
+    if (this.sendLoad()) return;
+    if (!this.pending) return;
     const scene = this.pending;
     this.pending = null;
     if (this.lastSent && sameScene(scene, this.lastSent)) return;
@@ -133,7 +204,9 @@ export class SolverClient {
       return;
     }
     this.restarts.push(now);
+    this.stopReason = why;
     this.restart(`Python stopped (${why}); restarting…`);
+    this.stopReason = "";
   }
 
   private fail(message: string): void {

@@ -11,13 +11,18 @@ export interface SolverSource {
 }
 
 export type ToWorker =
-  { type: "init"; indexURL: string; sources: SolverSource[] } | { type: "solve"; id: number; scene: Scene };
+  | { type: "init"; indexURL: string; sources: SolverSource[] }
+  | { type: "solve"; id: number; scene: Scene }
+  /** Edited solver files ({"intersect.py": text, …}); tried on `scene` before they are kept. */
+  | { type: "load"; id: number; files: Record<string, string>; scene: Scene };
 
 export type FromWorker =
   | { type: "progress"; stage: string; progress: number }
   | { type: "ready"; versions: Record<string, string>; startMs: number }
   | { type: "answer"; id: number; json: string; ms: number }
-  | { type: "failed"; message: string };
+  | { type: "failed"; message: string }
+  /** The edited files are in use (ok), or were refused with Python's traceback (the last good kept). */
+  | { type: "loaded"; id: number; ok: boolean; traceback: string };
 
 /** The minimal Worker surface the client uses, so tests can pass a fake. */
 export interface WorkerLike {

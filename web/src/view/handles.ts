@@ -57,6 +57,11 @@ export class HandlesView {
     }
   }
 
+  /** Hides a handle (and stops picking it): distance mode has no ray tip to drag. */
+  setShown(name: HandleName, shown: boolean): void {
+    this.meshes.get(name)!.visible = shown;
+  }
+
   /** Highlight one handle (hovered or dragged), or none. */
   highlight(name: HandleName | null): void {
     if (name === this.highlighted) return;
@@ -109,6 +114,7 @@ export class HandlesView {
     let best: HandleName | null = null;
     let bestScore = Infinity;
     for (const name of HANDLE_NAMES) {
+      if (!this.meshes.get(name)!.visible) continue;
       const s = this.screenPosition(stage, name);
       if (!s) continue;
       const d = Math.hypot(s.x - clientX, s.y - clientY);

@@ -15,6 +15,7 @@ import { boundingSphere, fitDistance } from "./math";
 import { NormalView } from "./normal";
 import { RayView } from "./ray";
 import { createStage } from "./stage";
+import { DistanceView } from "./distance";
 import { TriangleView } from "./triangle";
 
 export interface ViewHandle {
@@ -23,6 +24,12 @@ export interface ViewHandle {
   /** The camera's unit look direction in world coordinates. */
   viewDirection(): Vec3;
   setCamera(position: Vec3, target: Vec3): void;
+  /** Where the camera is and what it looks at (for a smooth camera move). */
+  cameraState(): { position: Vec3; target: Vec3 };
+  /** Emphasise the labels of these quantities (walkthrough: "v1", "e12", "n", "r", "P", "p", …). */
+  setFocus(names: readonly string[]): void;
+  /** Hide the crossing point (exercise mode: predict before you see it). */
+  showAnswer(visible: boolean): void;
   dispose(): void;
 }
 
@@ -38,7 +45,10 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
   const crossing = new CrossingView();
   const handles = new HandlesView();
   const guide = new DragGuide();
+  const distance = new DistanceView();
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
+  stage.scene.add(distance.group);
+  const answerShown = signal(true);
 
   const removeLayout = stage.onLayout((s) => {
     triangle.layout(s);
@@ -60,6 +70,12 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
     }),
     effect(() => {
       crossing.update(store.result.value, store.scene.value);
+      // Distance mode: the ray is r = n̂ (drawn from Python's foot), not the scene's r.
+      const distanceMode = store.settings.value.mode === "distance";
+      distance.update(store.result.value, distanceMode && answerShown.value);
+      ray.showDirection(!distanceMode);
+      handles.setShown("r", !distanceMode);
+      if (distanceMode || !answerShown.value) crossing.group.visible = false;
       stage.requestRender();
     }),
     effect(() => {
@@ -97,6 +113,16 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
       return [look.x, look.y, look.z];
     },
     setCamera,
+    cameraState: () => ({
+      position: stage.camera.position.toArray() as unknown as Vec3,
+      target: stage.controls.target.toArray() as unknown as Vec3,
+    }),
+    setFocus(names) {
+      stage.root.dataset.focus = names.join(" ");
+    },
+    showAnswer(visible) {
+      answerShown.value = visible;
+    },
     dispose() {
       detachDrag();
       for (const dispose of disposers) dispose();

@@ -33,6 +33,11 @@ export class RayView {
     this.group.add(this.forward.line, this.backward.line, this.arrow.group, this.rLabel, this.pLabel);
   }
 
+  /** Shows or hides the ray and r, keeping the label of P (distance mode draws r = n̂ instead). */
+  showDirection(shown: boolean): void {
+    for (const part of [this.forward.line, this.backward.line, this.arrow.group, this.rLabel]) part.visible = shown;
+  }
+
   update(scene: Scene): void {
     this.P.fromArray(scene.P);
     this.dir.fromArray(scene.r);

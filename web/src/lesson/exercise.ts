@@ -1,0 +1,147 @@
+// "Predict, then check": a random scene with the verdict, the numbers and the crossing hidden;
+// the student says hit / miss / no single crossing (and, at the harder level, estimates u and v),
+// then Python's answer is revealed with the walkthrough step that explains it. A running score.
+import { batch, effect, signal } from "@preact/signals-core";
+import { formatNumber } from "../state/format";
+import type { Store } from "../state/store";
+import { sameScene } from "../state/scene";
+import { h, setText } from "../panels/dom";
+import type { ViewHandle } from "../view";
+import { STEPS } from "./steps";
+import { expectedGuess, explainingStep, pickScene, type Guess } from "./exercise-pick";
+import { goToStep } from "./walkthrough";
+
+const GUESSES: { guess: Guess; label: string }[] = [
+  { guess: "hit", label: "Hits the triangle" },
+  { guess: "miss", label: "Misses it" },
+  { guess: "none", label: "No single crossing" },
+];
+const SAY: Record<Guess, string> = {
+  hit: "the ray hits the triangle",
+  miss: "the ray misses the triangle",
+  none: "there is no single crossing (parallel ray or degenerate triangle)",
+};
+/** An estimate of u or v counts when it is this close. */
+const UV_TOLERANCE = 0.15;
+
+export interface Exercise {
+  /** Whether an exercise question is on screen (hides the answer elsewhere on the page). */
+  readonly active: { value: boolean };
+  stop(): void;
+  dispose(): void;
+}
+
+export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle): Exercise {
+  const score = { right: 0, asked: 0 };
+  const active = signal(false);
+  const newScene = h("button", { type: "button", class: "ex-new", "data-testid": "exercise-new" }, "New scene");
+  const harder = h("input", { type: "checkbox", "data-testid": "exercise-harder" });
+  const question = h("p", { class: "ex-question" });
+  const uIn = h("input", { type: "number", step: "0.1", "data-testid": "guess-u", "aria-label": "your u" });
+  const vIn = h("input", { type: "number", step: "0.1", "data-testid": "guess-v", "aria-label": "your v" });
+  const estimates = h("p", { class: "ex-estimates", hidden: true }, "Estimate u ", uIn, " and v ", vIn);
+  const buttons = GUESSES.map(({ guess, label }) => {
+    const b = h("button", { type: "button", "data-testid": `guess-${guess}`, "data-guess": guess }, label);
+    b.addEventListener("click", () => answer(guess));
+    return b;
+  });
+  const answers = h("div", { class: "ex-answers" }, ...buttons);
+  const reveal = h("div", {
+    class: "ex-reveal",
+    "data-testid": "exercise-reveal",
+    hidden: true,
+    "aria-live": "polite",
+  });
+  const scoreEl = h("p", { class: "ex-score", "data-testid": "exercise-score", "data-value": "0/0" });
+  root.replaceChildren(
+    h("p", { class: "muted" }, "Predict, then check: look at the scene, decide, and Python tells you."),
+    h("div", { class: "ex-top" }, newScene, h("label", {}, harder, " harder: estimate u and v")),
+    question,
+    estimates,
+    answers,
+    reveal,
+    scoreEl,
+  );
+  root.dataset.testid = "exercise";
+
+  const showScore = () => {
+    scoreEl.dataset.value = `${score.right}/${score.asked}`;
+    setText(scoreEl, `Score this session: ${score.right} of ${score.asked}`);
+  };
+  showScore();
+  let asking = false;
+
+  function ask(): void {
+    const scene = pickScene();
+    batch(() => {
+      store.scene.value = scene;
+      store.settings.value = { ...store.settings.value, mode: "ray", step: null, preset: null };
+      active.value = true;
+    });
+    asking = true;
+    view.showAnswer(false);
+    reveal.hidden = true;
+    answers.hidden = false;
+    estimates.hidden = !harder.checked;
+    uIn.value = vIn.value = "";
+    setText(question, "Does the ray P + αr hit the triangle? (Orbit the view to look from the side.)");
+  }
+
+  function answer(guess: Guess): void {
+    const result = store.result.value;
+    if (!asking || !result?.ok || !sameScene(result.scene, store.scene.value)) return;
+    asking = false;
+    const x = result.intersect;
+    const expected = expectedGuess(x);
+    const right = guess === expected;
+    score.asked++;
+    if (right) score.right++;
+    showScore();
+    const lines = [`${right ? "Right" : "Not quite"}: Python says ${SAY[expected]}.`];
+    if (x.alpha !== null && x.u !== null && x.v !== null) {
+      lines.push(`α = ${formatNumber(x.alpha)}, u = ${formatNumber(x.u)}, v = ${formatNumber(x.v)}.`);
+      if (harder.checked) {
+        const gu = Number(uIn.value);
+        const gv = Number(vIn.value);
+        const close = Math.abs(gu - x.u) <= UV_TOLERANCE && Math.abs(gv - x.v) <= UV_TOLERANCE;
+        lines.push(`Your (u, v) = (${formatNumber(gu)}, ${formatNumber(gv)}): ${close ? "close" : "off"}.`);
+      }
+    }
+    const step = explainingStep(x);
+    const link = h("button", { type: "button", class: "ex-step", "data-testid": "exercise-step" }, STEPS[step]!.title);
+    link.addEventListener("click", () => {
+      stop();
+      goToStep(store, step);
+    });
+    reveal.dataset.expected = expected;
+    reveal.dataset.right = String(right);
+    reveal.replaceChildren(...lines.map((l) => h("p", {}, l)), h("p", {}, "Why: see the step ", link));
+    reveal.hidden = false;
+    answers.hidden = true;
+    view.showAnswer(true);
+    active.value = false;
+  }
+
+  function stop(): void {
+    asking = false;
+    active.value = false;
+    view.showAnswer(true);
+  }
+
+  newScene.addEventListener("click", ask);
+  harder.addEventListener("change", () => (estimates.hidden = !harder.checked || !asking));
+  // While a question is open, the page hides the answer (body class, see lesson.css).
+  const stopClass = effect(() => {
+    document.body.classList.toggle("exercise-asking", active.value);
+  });
+
+  return {
+    active,
+    stop,
+    dispose() {
+      stop();
+      stopClass();
+      root.replaceChildren();
+    },
+  };
+}

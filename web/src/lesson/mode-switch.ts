@@ -1,0 +1,31 @@
+// The mode switch: one ray P + αr, or the distance from P to the triangle (r = n̂).
+// Writes settings.mode (mode=distance in the hash); "fan" belongs to another feature.
+import { effect } from "@preact/signals-core";
+import { h } from "../panels/dom";
+import type { Store } from "../state/store";
+
+const CHOICES = [
+  { mode: "ray", label: "Ray crossing" },
+  { mode: "distance", label: "Distance to P" },
+] as const;
+
+export function mountModeSwitch(store: Store, root: HTMLElement): () => void {
+  const buttons = CHOICES.map(({ mode, label }) => {
+    const b = h("button", { type: "button", "data-testid": `mode-${mode}`, "data-mode": mode }, label);
+    b.addEventListener("click", () => {
+      if (store.settings.value.mode !== mode) store.settings.value = { ...store.settings.value, mode };
+    });
+    return b;
+  });
+  const group = h("div", { class: "mode-switch", role: "group", "aria-label": "What to compute" }, ...buttons);
+  root.append(group);
+  const stop = effect(() => {
+    const mode = store.settings.value.mode;
+    document.body.dataset.mode = mode; // lesson.css shows the panels of this mode
+    for (const b of buttons) b.setAttribute("aria-pressed", String(b.dataset.mode === mode));
+  });
+  return () => {
+    stop();
+    group.remove();
+  };
+}

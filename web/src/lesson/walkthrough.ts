@@ -1,0 +1,98 @@
+// The guided walkthrough panel: one step of the lecture at a time (text, live equation,
+// emphasis in the 3D view), Previous/Next buttons, and the global keys →/← and
+// PageDown/PageUp (what presentation clickers send). The step lives in the hash (step=N).
+import { effect } from "@preact/signals-core";
+import { addShortcut } from "../inputs/shortcuts";
+import { h, mathText, setText } from "../panels/dom";
+import { TexBlock } from "../panels/katex-block";
+import type { Store } from "../state/store";
+import type { ViewHandle } from "../view";
+import { STEPS, clampStep } from "./steps";
+
+/** Moves the walkthrough to step n (opening it if closed) and the mode with it. */
+export function goToStep(store: Store, n: number): void {
+  const step = clampStep(n);
+  const settings = store.settings.value;
+  const mode = settings.mode === "fan" ? "fan" : STEPS[step]!.mode;
+  if (settings.step === step && settings.mode === mode) return;
+  store.settings.value = { ...settings, step, mode };
+}
+
+export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHandle): () => void {
+  const counter = h("span", { class: "wt-counter", "data-testid": "step-counter" });
+  const title = h("h3", { class: "wt-title", "data-testid": "step-title" });
+  const text = h("p", { class: "wt-text" });
+  const tex = new TexBlock("wt-tex");
+  tex.el.dataset.testid = "step-tex";
+  const prev = h("button", { type: "button", class: "wt-prev", "data-testid": "step-prev" }, "← Previous");
+  const next = h("button", { type: "button", class: "wt-next", "data-testid": "step-next" }, "Next →");
+  const swap = h(
+    "button",
+    { type: "button", class: "wt-action", "data-testid": "swap-vertices", hidden: true },
+    "Swap v2 and v3 (n flips)",
+  );
+  const dots = h("ol", { class: "wt-dots", "aria-label": "Steps" });
+  const dotButtons = STEPS.map((s, i) => {
+    const b = h("button", { type: "button", title: s.title, "aria-label": `Step ${i + 1}: ${s.title}` });
+    b.addEventListener("click", () => goToStep(store, i));
+    dots.append(h("li", {}, b));
+    return b;
+  });
+  root.replaceChildren(
+    h("div", { class: "wt-head" }, counter, title),
+    text,
+    tex.el,
+    swap,
+    h("div", { class: "wt-nav" }, prev, dots, next),
+  );
+  root.dataset.testid = "walkthrough";
+
+  const current = () => store.settings.value.step ?? 0;
+  prev.addEventListener("click", () => goToStep(store, current() - 1));
+  next.addEventListener("click", () => goToStep(store, current() + 1));
+  swap.addEventListener("click", () => {
+    const s = store.scene.value;
+    store.scene.value = { ...s, v2: s.v3, v3: s.v2 };
+  });
+
+  // Global keys (also when the panel has no focus): a presenter's clicker sends PageDown/PageUp.
+  const step = (delta: number) => () => {
+    if (store.settings.value.step === null) return;
+    goToStep(store, current() + delta);
+  };
+  const removeKeys = [
+    addShortcut({ keys: ["ArrowRight", "PageDown"], description: "Next walkthrough step", run: step(1) }),
+    addShortcut({ keys: ["ArrowLeft", "PageUp"], description: "Previous walkthrough step", run: step(-1) }),
+  ];
+
+  let lastStep = -1;
+  const stop = effect(() => {
+    const n = store.settings.value.step;
+    if (n === null) {
+      view.setFocus([]);
+      return;
+    }
+    const i = clampStep(n);
+    const s = STEPS[i]!;
+    const result = store.result.value;
+    tex.set(s.tex(result?.ok ? result : null));
+    if (i === lastStep) return;
+    lastStep = i;
+    root.dataset.step = String(i);
+    setText(counter, `Step ${i + 1} of ${STEPS.length}`);
+    setText(title, s.title);
+    text.replaceChildren(...mathText(s.text));
+    swap.hidden = s.action !== "swap";
+    prev.disabled = i === 0;
+    next.disabled = i === STEPS.length - 1;
+    dotButtons.forEach((b, j) => b.setAttribute("aria-current", String(j === i)));
+    view.setFocus(s.focus);
+  });
+
+  return () => {
+    stop();
+    for (const remove of removeKeys) remove();
+    view.setFocus([]);
+    root.replaceChildren();
+  };
+}

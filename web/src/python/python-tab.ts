@@ -1,0 +1,148 @@
+// The "Python" tab: the exact source of the solver the worker runs (the py/raytri files the
+// build ships, fetched from the same URLs as the worker), in a real editor. Run tries the edited
+// files in the worker; an error shows Python's traceback and the last good solver (and result)
+// stays; a solver that never returns is stopped by the client's watchdog; Reset restores the
+// shipped files.
+import { effect } from "@preact/signals-core";
+import { h, setText } from "../panels/dom";
+import type { SolverClient } from "../solver/client";
+import { SOLVER_SOURCES } from "../solver/sources";
+import type { Store } from "../state/store";
+import type { CodeEditor } from "./editor";
+
+/** The files in reading order: the lecture's solve first, then what it uses. */
+const ORDER = ["intersect.py", "closest.py", "web.py", "tolerance.py", "validate.py", "convert.py", "__init__.py"];
+const rank = (name: string) => (ORDER.includes(name) ? ORDER.indexOf(name) : ORDER.length);
+
+async function fetchShipped(): Promise<Record<string, string>> {
+  const entries = await Promise.all(
+    SOLVER_SOURCES.map(async ({ name, url }) => {
+      const response = await fetch(url);
+      if (!response.ok) throw new Error(`could not fetch ${name} (HTTP ${response.status})`);
+      return [name, await response.text()] as const;
+    }),
+  );
+  return Object.fromEntries(entries.sort((a, b) => rank(a[0]) - rank(b[0])));
+}
+
+export interface PythonTab {
+  /** Loads the files and the editor the first time the tab opens. */
+  open(): void;
+  dispose(): void;
+}
+
+export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLElement): PythonTab {
+  const files = h("div", { class: "py-files", role: "tablist", "aria-label": "Solver files" });
+  const editorBox = h("div", { class: "py-editor", "data-testid": "python-editor" });
+  const run = h("button", { type: "button", "data-testid": "python-run", disabled: true }, "Run");
+  const reset = h("button", { type: "button", "data-testid": "python-reset", disabled: true }, "Reset");
+  const status = h("p", {
+    class: "py-status",
+    "data-testid": "python-status",
+    "data-state": "loading",
+    role: "status",
+  });
+  const traceback = h("pre", { class: "py-traceback", "data-testid": "python-traceback", hidden: true });
+  root.replaceChildren(
+    h(
+      "p",
+      { class: "muted" },
+      "The solver the page runs, file by file, exactly as the build ships it. Edit it and press Run.",
+    ),
+    files,
+    editorBox,
+    h("div", { class: "py-actions" }, run, reset, status),
+    traceback,
+  );
+
+  let shipped: Record<string, string> = {};
+  let editor: CodeEditor | null = null;
+  let running: "shipped" | "edited" = "shipped";
+  let started = false;
+
+  const say = (state: string, text: string) => {
+    status.dataset.state = state;
+    setText(status, text);
+  };
+  const showTraceback = (text: string | null) => {
+    traceback.hidden = text === null;
+    traceback.textContent = text ?? "";
+  };
+
+  async function start(): Promise<void> {
+    say("loading", "Loading the solver's files…");
+    try {
+      const [texts, { createEditor }] = await Promise.all([fetchShipped(), import("./editor")]);
+      shipped = texts;
+      const names = Object.keys(texts);
+      editor = createEditor(editorBox, texts, names[0]!);
+      for (const name of names) {
+        const tab = h("button", { type: "button", role: "tab", "data-file": name }, name);
+        tab.addEventListener("click", () => {
+          editor?.show(name);
+          for (const t of files.children) t.setAttribute("aria-selected", String(t === tab));
+        });
+        tab.setAttribute("aria-selected", String(name === names[0]));
+        files.append(tab);
+      }
+      run.disabled = reset.disabled = false;
+      say("shipped", "Running the shipped solver.");
+    } catch (err) {
+      say("error", `The solver's files could not be loaded: ${err instanceof Error ? err.message : String(err)}`);
+    }
+  }
+
+  async function apply(texts: Record<string, string>, edited: boolean): Promise<void> {
+    run.disabled = reset.disabled = true;
+    say("running", "Running…");
+    const outcome = await solver.loadSolver(texts, store.scene.value);
+    run.disabled = reset.disabled = false;
+    if (outcome.ok) {
+      running = edited ? "edited" : "shipped";
+      showTraceback(null);
+      say(running, edited ? "Running your edited solver." : "Running the shipped solver.");
+    } else if ("traceback" in outcome) {
+      showTraceback(outcome.traceback);
+      say("error", `Python raised an error; the page keeps the last good solver (${running}) and its result.`);
+    } else {
+      running = "shipped";
+      showTraceback(null);
+      say(
+        "stopped",
+        `Your solver was stopped: ${outcome.stopped}. Python restarted with the shipped solver; your edits are still here.`,
+      );
+    }
+  }
+
+  run.addEventListener("click", () => {
+    if (!editor) return;
+    const texts = editor.files();
+    void apply(texts, editor.edited(shipped));
+  });
+  reset.addEventListener("click", () => {
+    if (!editor) return;
+    editor.reset(shipped);
+    void apply(shipped, false);
+  });
+
+  // A restart for any other reason (a later hang) also brings back the shipped solver.
+  const stop = effect(() => {
+    const engine = store.engine.value;
+    if (engine.state === "loading" && running === "edited" && status.dataset.state !== "running") {
+      running = "shipped";
+      say("stopped", "Python restarted, with the shipped solver; your edits are still here — press Run again.");
+    }
+  });
+
+  return {
+    open() {
+      if (started) return;
+      started = true;
+      void start();
+    },
+    dispose() {
+      stop();
+      root.replaceChildren();
+    },
+  };
+}
