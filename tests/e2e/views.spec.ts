@@ -1,0 +1,66 @@
+// The face-on camera and the (u, v) inset: one thing seen two ways.
+import { expect, test, type Page } from "@playwright/test";
+import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene, value, type Vec3 } from "./app";
+
+test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
+
+const viewDirection = (page: Page) =>
+  page.evaluate(() =>
+    (window as unknown as { __raytri: { view: { viewDirection(): Vec3 } } }).__raytri.view.viewDirection(),
+  );
+
+test("'Look straight on' turns the camera to look along −n, and back", async ({ page }) => {
+  // A tilted triangle, so −n is no axis.
+  await openApp(page, "#v1=0,0,0&v2=2,0,1&v3=0,2,0.5&P=0.5,0.5,2&r=0,0,-1");
+  await settledScene(page);
+  const before = await viewDirection(page);
+  // Python's n = e12 × e13, from the answer the page holds; by hand: (−2, −1, 4).
+  const normal = await page.evaluate(
+    () =>
+      (window as unknown as { __raytri: { store: { result: { value: { intersect: { normal: Vec3 } } } } } }).__raytri
+        .store.result.value.intersect.normal,
+  );
+  expect(normal).toEqual([-2, -1, 4]);
+  const len = Math.hypot(...normal);
+  const minusN = normal.map((x) => -x / len);
+  await page.getByTestId("face-on").click();
+  await expect(page.getByTestId("face-on")).toHaveAttribute("data-state", "face-on");
+  const dir = await viewDirection(page);
+  const dot = dir[0] * minusN[0]! + dir[1] * minusN[1]! + dir[2] * minusN[2]!;
+  expect(dot).toBeGreaterThan(0.9999);
+  await page.getByTestId("face-on").click();
+  await expect(page.getByTestId("face-on")).toHaveAttribute("data-state", "free");
+  const back = await viewDirection(page);
+  expect(Math.hypot(back[0] - before[0], back[1] - before[1], back[2] - before[2])).toBeLessThan(1e-6);
+});
+
+test("dragging the (u, v) dot moves P parallel to the plane and Python's u, v follow", async ({ page }) => {
+  await openApp(page);
+  await settledScene(page);
+  const dot = page.getByTestId("uv-dot");
+  const u0 = Number(await dot.getAttribute("data-u"));
+  const v0 = Number(await dot.getAttribute("data-v"));
+  const before = await currentScene(page);
+  const box = (await dot.boundingBox())!;
+  const svgBox = (await page.locator(".uv-svg").boundingBox())!;
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  // The inset shows 2.5 units of u across its drawing width (240 of 276 viewBox units).
+  const perU = (svgBox.width * 240) / 276 / 2.5;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(x + (0.4 * perU * i) / 10, y - (0.2 * perU * i) / 10);
+  await page.mouse.up();
+  const after = await settledScene(page);
+  expect(after.r).toEqual(before.r); // r kept
+  expect(after.P[2]).toBe(before.P[2]); // parallel to the plane z = 0
+  await expectPythonMatches(page);
+  const u = (await value(page, "u")) as number;
+  const v = (await value(page, "v")) as number;
+  expect(u - u0).toBeGreaterThan(0.35);
+  expect(u - u0).toBeLessThan(0.45);
+  expect(v - v0).toBeGreaterThan(0.15);
+  expect(v - v0).toBeLessThan(0.25);
+  // The dot shows Python's new (u, v).
+  await expect(dot).toHaveAttribute("data-u", String(u));
+});
