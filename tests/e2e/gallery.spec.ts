@@ -5,9 +5,7 @@ import { openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
-test("every gallery case opens with one click and shows the verdict or region its caption claims", async ({
-  page,
-}) => {
+test("every gallery case opens with one click and shows the verdict or region its caption claims", async ({ page }) => {
   await openApp(page);
   await page.getByTestId("tab-gallery").click();
   for (const c of cases) {

@@ -32,7 +32,7 @@ mountPanels(
 );
 mountCoordinates(byId("handles-panel"), store);
 mountNotices(byId("notices"), store);
-mountLesson(store, view, solver, {
+const lesson = mountLesson(store, view, solver, {
   tabs: byId("lesson-tabs"),
   walkthrough: byId("walkthrough-panel"),
   gallery: byId("gallery-panel"),
@@ -46,4 +46,4 @@ mountLesson(store, view, solver, {
 syncHash(store);
 
 // Test and debugging hook: the store (read-only use), the view's projection, the solver client.
-Object.assign(window, { __raytri: { store, view, solver } });
+Object.assign(window, { __raytri: { store, view, solver, python: lesson.python } });

@@ -9,7 +9,7 @@ import { mountDistancePanel } from "./distance-panel";
 import { mountExercise } from "./exercise";
 import { mountGallery } from "./gallery";
 import { mountModeSwitch } from "./mode-switch";
-import { mountPythonTab } from "../python/python-tab";
+import { mountPythonTab, type PythonTab } from "../python/python-tab";
 import { mountTabs } from "./tabs";
 import { mountUvInset } from "./uv-inset";
 import { mountWalkthrough } from "./walkthrough";
@@ -28,7 +28,13 @@ export interface LessonElements {
   stage: HTMLElement;
 }
 
-export function mountLesson(store: Store, view: ViewHandle, solver: SolverClient, els: LessonElements): () => void {
+export interface Lesson {
+  /** The Python tab (its files() is a test hook). */
+  python: PythonTab;
+  dispose(): void;
+}
+
+export function mountLesson(store: Store, view: ViewHandle, solver: SolverClient, els: LessonElements): Lesson {
   const python = mountPythonTab(store, solver, els.python);
   const exercise = mountExercise(store, els.exercise, view);
   const disposers = [
@@ -48,7 +54,10 @@ export function mountLesson(store: Store, view: ViewHandle, solver: SolverClient
       onClose: (name) => name === "exercise" && exercise.stop(),
     }),
   );
-  return () => {
-    for (const dispose of disposers.reverse()) dispose();
+  return {
+    python,
+    dispose() {
+      for (const dispose of disposers.reverse()) dispose();
+    },
   };
 }

@@ -28,6 +28,8 @@ async function fetchShipped(): Promise<Record<string, string>> {
 export interface PythonTab {
   /** Loads the files and the editor the first time the tab opens. */
   open(): void;
+  /** The editor's text of every file (the test hook; {} until the tab has opened). */
+  files(): Record<string, string>;
   dispose(): void;
 }
 
@@ -140,6 +142,7 @@ export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLEle
       started = true;
       void start();
     },
+    files: () => editor?.files() ?? {},
     dispose() {
       stop();
       root.replaceChildren();
