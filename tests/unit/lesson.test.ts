@@ -1,0 +1,116 @@
+// Pure parts of the lesson: the walkthrough's steps, the (u, v) inset's map and move, the
+// exercise's scenes and answers, the gallery's permalinks.
+import { describe, expect, it } from "vitest";
+import { STEPS, clampStep, texInsideTest } from "../../web/src/lesson/steps";
+import { UV_MAX, UV_MIN, moveAlongPlane, svgToUv, uvToSvg } from "../../web/src/lesson/uv-math";
+import { expectedGuess, explainingStep, pickScene } from "../../web/src/lesson/exercise-pick";
+import { CASES, caseHash } from "../../web/src/cases/cases";
+import { parseHash } from "../../web/src/state/hash";
+import { slerp } from "../../web/src/lesson/camera-tween";
+
+describe("walkthrough steps", () => {
+  it("follow the lecture's order and end with the three distance steps", () => {
+    expect(STEPS.map((s) => s.title)).toEqual([
+      "Basics of a triangle",
+      "Edge vectors and the normal",
+      "Barycentric coordinates (u, v)",
+      "The ray p(α) = P + αr",
+      "Setting the two equal",
+      "Rearranging",
+      "Matrix form",
+      "Solving with the inverse",
+      "The crossing point, both ways",
+      "The inside test",
+      "Distance to the triangle, step 1",
+      "Distance to the triangle, step 2",
+      "Distance to the triangle, step 3",
+    ]);
+    expect(STEPS.slice(-3).every((s) => s.mode === "distance")).toBe(true);
+    expect(STEPS.slice(0, -3).every((s) => s.mode === "ray")).toBe(true);
+  });
+
+  it("have TeX even before Python answers", () => {
+    for (const s of STEPS) expect(s.tex(null).length).toBeGreaterThan(5);
+  });
+
+  it("clamp step numbers into the walkthrough", () => {
+    expect(clampStep(-3)).toBe(0);
+    expect(clampStep(99)).toBe(STEPS.length - 1);
+  });
+
+  it("mark each bound of the inside test, with Python's tolerance", () => {
+    const inside = texInsideTest(0.25, 0.5, null);
+    expect(inside.match(/checkmark/g)).toHaveLength(3);
+    const past = texInsideTest(0.75, 0.5, null);
+    expect(past.match(/checkmark/g)).toHaveLength(2);
+    expect(past).toContain("u + v = 1.25");
+    // −1e−17 is 0 within a rounding bound of 1e−16.
+    expect(texInsideTest(-1e-17, 0.5, [0, 1e-16, 1e-16]).match(/checkmark/g)).toHaveLength(3);
+    expect(texInsideTest(-1e-17, 0.5, [0, 0, 0]).match(/checkmark/g)).toHaveLength(2);
+  });
+});
+
+describe("(u, v) inset", () => {
+  it("maps (u, v) to pixels and back, v up", () => {
+    const [x0, y0] = uvToSvg(0, 0);
+    const [x1, y1] = uvToSvg(1, 1);
+    expect(x1).toBeGreaterThan(x0);
+    expect(y1).toBeLessThan(y0);
+    const [u, v] = svgToUv(...uvToSvg(0.3, -0.2));
+    expect(u).toBeCloseTo(0.3, 12);
+    expect(v).toBeCloseTo(-0.2, 12);
+    expect(uvToSvg(UV_MIN, UV_MAX)).toEqual([0, 0]);
+  });
+
+  it("moves P by du e12 + dv e13, rounded", () => {
+    expect(moveAlongPlane([0.5, 0.5, 1.5], [2, 0, 0], [0, 2, 0], 0.1, -0.05)).toEqual([0.7, 0.4, 1.5]);
+    expect(moveAlongPlane([0, 0, 0], [1, 1, 1], [0, 0, 1], 0.12345, 0)).toEqual([0.123, 0.123, 0.123]);
+  });
+});
+
+describe("exercise", () => {
+  it("draws from the gallery's boundary and parallel cases as well as random scenes", () => {
+    const seen = new Set<string>();
+    let i = 0;
+    const rng = () => ((i = (i * 9301 + 49297) % 233280), i / 233280);
+    for (let k = 0; k < 400; k++) {
+      const s = pickScene(rng);
+      const c = CASES.find((c) => JSON.stringify(c.scene) === JSON.stringify(s));
+      seen.add(c ? c.name : "random");
+    }
+    for (const name of ["vertex-hit", "edge-hit", "parallel", "in-plane", "degenerate", "behind", "random"])
+      expect(seen).toContain(name);
+    expect(seen).not.toContain("distance-face"); // the exercise asks about rays only
+  });
+
+  it("expects hit only for a crossing inside and in front of P", () => {
+    expect(expectedGuess({ status: "inside", behind: false })).toBe("hit");
+    expect(expectedGuess({ status: "inside", behind: true })).toBe("miss");
+    expect(expectedGuess({ status: "outside", behind: false })).toBe("miss");
+    expect(expectedGuess({ status: "parallel", behind: false })).toBe("none");
+    expect(expectedGuess({ status: "degenerate", behind: false })).toBe("none");
+    expect(STEPS[explainingStep({ status: "parallel", behind: false })]!.title).toBe("Solving with the inverse");
+    expect(STEPS[explainingStep({ status: "outside", behind: false })]!.title).toBe("The inside test");
+  });
+});
+
+describe("gallery permalinks", () => {
+  it("read back to the case's scene, mode and preset", () => {
+    for (const c of CASES) {
+      const parsed = parseHash(caseHash(c));
+      expect(parsed.problems).toEqual([]);
+      expect(parsed.scene).toEqual(c.scene);
+      expect(parsed.settings.preset).toBe(c.name);
+      expect(parsed.settings.mode).toBe(c.mode);
+    }
+  });
+});
+
+describe("camera turn", () => {
+  it("slerps between unit directions, staying unit length", () => {
+    const mid = slerp([1, 0, 0], [0, 0, 1], 0.5);
+    expect(Math.hypot(...mid)).toBeCloseTo(1, 12);
+    expect(mid[0]).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(slerp([1, 0, 0], [0, 1, 0], 1)).toEqual([0, 1, 0]);
+  });
+});
