@@ -6,7 +6,7 @@ import type { Store } from "../state/store";
 
 const CHOICES = [
   { mode: "ray", label: "Ray crossing" },
-  { mode: "distance", label: "Distance to P" },
+  { mode: "distance", label: "Distance from P" },
 ] as const;
 
 export function mountModeSwitch(store: Store, root: HTMLElement): () => void {

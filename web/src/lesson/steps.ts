@@ -9,7 +9,7 @@ import {
   paint,
   texColumn,
   texEdges,
-  texInverse,
+  texDeterminant,
   texNumericSystem,
   texPointAlphaFormula,
   texPointUVFormula,
@@ -131,7 +131,7 @@ export const STEPS: readonly Step[] = [
     mode: "ray",
     tex: (a) =>
       a
-        ? `\\begin{gathered} ${texSolutionSymbolic()} \\\\ ${texSolution(a.intersect)} \\\\ ${texInverse(a.intersect)} \\end{gathered}`
+        ? `\\begin{gathered} ${texSolutionSymbolic()} \\\\ ${texSolution(a.intersect)} \\\\ ${texDeterminant(a.intersect)} \\end{gathered}`
         : texSolutionSymbolic(),
   },
   {

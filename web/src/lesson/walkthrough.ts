@@ -78,6 +78,9 @@ export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHand
     tex.set(s.tex(result?.ok ? result : null));
     if (i === lastStep) return;
     lastStep = i;
+    // A link straight to a step (step=12) brings that step's mode with it.
+    const settings = store.settings.peek();
+    if (settings.mode !== "fan" && settings.mode !== s.mode) store.settings.value = { ...settings, mode: s.mode };
     root.dataset.step = String(i);
     setText(counter, `Step ${i + 1} of ${STEPS.length}`);
     setText(title, s.title);
