@@ -7,9 +7,8 @@ import pytest
 
 import raytri
 
-CASES = json.loads(
-    (Path(__file__).resolve().parents[2] / "web" / "src" / "cases" / "cases.json").read_text("utf-8")
-)
+CASES_JSON = Path(__file__).resolve().parents[2] / "web" / "src" / "cases" / "cases.json"
+CASES = json.loads(CASES_JSON.read_text("utf-8"))
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c["name"] for c in CASES])
