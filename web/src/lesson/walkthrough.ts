@@ -3,11 +3,26 @@
 // PageDown/PageUp (what presentation clickers send). The step lives in the hash (step=N).
 import { effect } from "@preact/signals-core";
 import { addShortcut } from "../inputs/shortcuts";
-import { h, mathText, setText } from "../panels/dom";
+import { h, mathSegments, setText } from "../panels/dom";
+import { COLORS, type ColorName } from "../state/palette";
 import { TexBlock } from "../panels/katex-block";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { STEPS, clampStep } from "./steps";
+
+/** The colour of a symbol in the text: the same as in the equation and the 3D view. */
+const SYMBOL_COLOR: Record<string, ColorName> = { r: "r", e12: "e12", e13: "e13", n: "n", P: "P", p: "point" };
+
+/** The step's sentence with the lecture's symbols in italics and in their quantity's colour. */
+function colouredText(text: string): (Node | string)[] {
+  return mathSegments(text).map((s) => {
+    if ("text" in s) return s.text;
+    const name = SYMBOL_COLOR[s.symbol + (s.sub ?? "")];
+    const el = h("span", { class: "wt-symbol" }, h("i", {}, s.symbol), ...(s.sub ? [h("sub", {}, s.sub)] : []));
+    if (name) el.style.color = COLORS[name];
+    return el;
+  });
+}
 
 /** Moves the walkthrough to step n (opening it if closed) and the mode with it. */
 export function goToStep(store: Store, n: number): void {
@@ -84,7 +99,7 @@ export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHand
     root.dataset.step = String(i);
     setText(counter, `Step ${i + 1} of ${STEPS.length}`);
     setText(title, s.title);
-    text.replaceChildren(...mathText(s.text));
+    text.replaceChildren(...colouredText(s.text));
     swap.hidden = s.action !== "swap";
     prev.disabled = i === 0;
     next.disabled = i === STEPS.length - 1;
