@@ -22,7 +22,7 @@ for (const [i, hash] of hashes.entries()) {
     const page = await browser.newPage({ viewport, deviceScaleFactor: name === "phone" ? 2 : 1 });
     await page.goto(base + hash);
     await page.getByTestId("engine").and(page.locator('[data-state="ready"]')).waitFor({ timeout: 60_000 });
-    await page.locator('[data-testid="verdict"][data-current="true"]').waitFor();
+    await page.locator('[data-testid="verdict"][data-current="true"]').waitFor({ state: "attached" });
     await page.waitForTimeout(300);
     const file = `${out}/${i}-${name}.png`;
     await page.screenshot({ path: file, fullPage: name === "phone" });
