@@ -1,5 +1,6 @@
 import { defineConfig } from "vitest/config";
 import { fileURLToPath } from "node:url";
+import { VitePWA } from "vite-plugin-pwa";
 
 const root = fileURLToPath(new URL(".", import.meta.url));
 
@@ -16,6 +17,38 @@ export default defineConfig({
     assetsInlineLimit: (file) => (file.endsWith(".py") ? false : undefined),
   },
   worker: { format: "es" },
+  plugins: [
+    // Offline after one visit: Workbox precaches the whole build, the Pyodide runtime and the
+    // numpy wheel included. A new build has new revisions, so its service worker replaces the
+    // old cache; "prompt" waits for the page's "Reload" (web/src/offline) instead of reloading.
+    VitePWA({
+      registerType: "prompt",
+      injectRegister: false,
+      manifest: {
+        name: "Ray–Triangle Lab",
+        short_name: "Ray–Triangle",
+        description: "Where a ray crosses a triangle: barycentric coordinates and one 3×3 solve, live.",
+        start_url: "./",
+        scope: "./",
+        display: "standalone",
+        background_color: "#f8fafc",
+        theme_color: "#0f172a",
+        icons: [
+          { src: "icons/icon-192.png", sizes: "192x192", type: "image/png" },
+          { src: "icons/icon-512.png", sizes: "512x512", type: "image/png" },
+          { src: "icons/icon-512-maskable.png", sizes: "512x512", type: "image/png", purpose: "maskable" },
+          { src: "icons/icon.svg", sizes: "any", type: "image/svg+xml" },
+        ],
+      },
+      workbox: {
+        globPatterns: ["**/*.{html,js,mjs,css,py,wasm,whl,zip,json,svg,png,woff2,webmanifest}"],
+        // pyodide.asm.wasm is about 10 MB; the numpy wheel about 3 MB.
+        maximumFileSizeToCacheInBytes: 32 * 1024 * 1024,
+        cleanupOutdatedCaches: true,
+        navigateFallbackDenylist: [/embed-example\.html$/],
+      },
+    }),
+  ],
   // Pyodide is loaded from public/pyodide at run time, not pre-bundled.
   optimizeDeps: { exclude: ["pyodide"] },
   server: { fs: { allow: [root] } },

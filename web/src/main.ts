@@ -2,22 +2,32 @@
 import "./style.css";
 import { createStore } from "./state/store";
 import { parseHash } from "./state/hash";
-import { applyPaletteToCss } from "./state/palette";
 import { connectSolver } from "./solver";
 import { mountView } from "./view";
 import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
 import { mountPanels } from "./panels";
+import { mergeQueryIntoHash } from "./embed/params";
+import { connectBridge } from "./embed/bridge";
+import { mountPanelChoice } from "./embed/panels";
+import { mountTheme } from "./theme";
+import { registerPresenterKeys } from "./present/presenter";
+import { mountToolbar } from "./share/toolbar";
+import { registerOffline } from "./offline/register";
 
-applyPaletteToCss();
+// ?embed=1 (and any other setting) in the query counts as if it were in the hash.
+const merged = mergeQueryIntoHash(location.search, location.hash);
+if (merged !== location.hash) history.replaceState(history.state, "", merged);
 const initial = parseHash(location.hash);
 const store = createStore(initial.scene, initial.settings);
 store.notices.value = initial.problems;
 const byId = (id: string) => document.getElementById(id)!;
+const theme = mountTheme(store);
+mountPanelChoice(store);
 
 // The view first: the scene is draggable while Python is still loading.
-const view = mountView(byId("stage"), store);
+const view = mountView(byId("stage"), store, { look: theme.look });
 const solver = connectSolver(store);
 mountPanels(
   store,
@@ -32,6 +42,11 @@ mountPanels(
 mountCoordinates(byId("handles-panel"), store);
 mountNotices(byId("notices"), store);
 syncHash(store);
+mountToolbar(byId("toolbar"), store, view);
+registerPresenterKeys(store);
+const embed = connectBridge(store);
+registerOffline(byId("update"));
 
-// Test and debugging hook: the store (read-only use), the view's projection, the solver client.
-Object.assign(window, { __raytri: { store, view, solver } });
+// Test and debugging hook: the store (read-only use), the view's projection, the solver client,
+// the embedding bridge's message counts.
+Object.assign(window, { __raytri: { store, view, solver, embed } });

@@ -5,6 +5,7 @@ import { effect } from "@preact/signals-core";
 import { exactNumber, formatVec } from "../state/format";
 import { HANDLE_NAMES, handlePosition, moveHandle, type HandleName, type Vec3 } from "../state/scene";
 import type { Store } from "../state/store";
+import { isLocked } from "../state/lock";
 import { KEY_HELP, keyOffset, nudge } from "./keys";
 import "./coordinates.css";
 
@@ -47,6 +48,7 @@ export function mountCoordinates(container: HTMLElement, store: Store): () => vo
       const offset = keyOffset(event);
       if (!offset) return;
       event.preventDefault();
+      if (isLocked(store.settings.value, name)) return;
       const scene = store.scene.value;
       // Keys move what is drawn: for r that is the ray's tip, like a drag does.
       store.scene.value = moveHandle(scene, name, nudge(handlePosition(scene, name), offset));
@@ -62,6 +64,7 @@ export function mountCoordinates(container: HTMLElement, store: Store): () => vo
       const commit = () => {
         const value = input.value.trim() === "" ? NaN : Number(input.value);
         const current = store.scene.value[name];
+        if (isLocked(store.settings.value, name)) return;
         if (!Number.isFinite(value)) {
           input.setAttribute("aria-invalid", "true");
           showError(
@@ -111,12 +114,30 @@ export function mountCoordinates(container: HTMLElement, store: Store): () => vo
     const scene = store.scene.value;
     for (const name of HANDLE_NAMES) {
       const value = scene[name];
-      names.get(name)!.setAttribute("aria-label", `${LABELS[name]} at ${formatVec(value)}`);
+      names
+        .get(name)!
+        .setAttribute(
+          "aria-label",
+          `${LABELS[name]}${isLocked(store.settings.value, name) ? " (locked)" : ""} at ${formatVec(value)}`,
+        );
       inputs.get(name)!.forEach((input, i) => {
         if (document.activeElement === input) return; // never overwrite what the user is typing
         input.value = exactNumber(value[i]!);
       });
     }
   });
-  return stop;
+  // Locked handles (lock=…): read-only boxes, and the name says so.
+  const stopLock = effect(() => {
+    const settings = store.settings.value;
+    for (const name of HANDLE_NAMES) {
+      const locked = isLocked(settings, name);
+      names.get(name)!.closest("tr")!.toggleAttribute("data-locked", locked);
+      names.get(name)!.setAttribute("aria-disabled", String(locked));
+      for (const input of inputs.get(name)!) input.readOnly = locked;
+    }
+  });
+  return () => {
+    stop();
+    stopLock();
+  };
 }

@@ -15,7 +15,7 @@ export interface VerdictView {
   details: string[];
   boundary: Boundary | "";
   behind: boolean;
-  /** A short sentence for screen readers, without live numbers so a drag does not chatter. */
+  /** A short sentence for screen readers (verdict.ts adds α, u, v; its announcer throttles). */
   announce: string;
 }
 

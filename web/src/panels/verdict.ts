@@ -2,11 +2,19 @@
 // of a lecture hall. Carries the `verdict` test hook.
 import { effect } from "@preact/signals-core";
 import type { Store } from "../state/store";
+import type { Result } from "../state/result";
+import { formatNumber } from "../state/format";
 import { describeVerdict, type VerdictTone } from "./describe";
 import { createAnnouncer } from "./announce";
 import { h, mathText, setText } from "./dom";
 
 const ICON: Record<VerdictTone, string> = { waiting: "…", inside: "✓", outside: "✗", none: "∅", error: "!" };
+
+function spokenNumbers(result: Result | null): string {
+  if (!result?.ok || result.intersect.alpha === null) return "";
+  const { alpha, u, v } = result.intersect;
+  return ` α = ${formatNumber(alpha, 3)}, u = ${formatNumber(u, 3)}, v = ${formatNumber(v, 3)}.`;
+}
 
 export function mountVerdict(store: Store, root: HTMLElement): () => void {
   const icon = h("span", { class: "verdict-icon", "aria-hidden": "true" });
@@ -42,7 +50,9 @@ export function mountVerdict(store: Store, root: HTMLElement): () => void {
       lastDetails = joined;
       details.replaceChildren(...view.details.map((d) => h("li", {}, ...(view.tone === "error" ? [d] : mathText(d)))));
     }
-    if (view.announce) announcer.say(view.announce);
+    // The numbers too (the issue: verdict and α, u, v spoken when they change); the announcer
+    // throttles, so a drag is read out at most once a second.
+    if (view.announce) announcer.say(view.announce + spokenNumbers(result));
   });
   return () => {
     stop();

@@ -62,7 +62,16 @@ export class SolverClient {
   private boot(stage: string): void {
     this.stopWorker();
     this.options.onEngine({ state: "loading", stage, progress: 0 });
-    const worker = this.options.createWorker();
+    let worker: WorkerLike;
+    try {
+      worker = this.options.createWorker();
+    } catch (err) {
+      // e.g. a sandboxed iframe (opaque origin) may refuse the page's own worker script
+      this.fail(
+        `Python cannot start in this frame: the browser refused its Web Worker (${err instanceof Error ? err.message : String(err)}).`,
+      );
+      return;
+    }
     this.worker = worker;
     worker.onmessage = (event) => this.receive(worker, event.data);
     worker.onerror = (event) => this.crashed(worker, describe(event));

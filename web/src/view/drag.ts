@@ -6,6 +6,7 @@
 //   Escape     cancels the drag, putting the handle back
 import { Plane, Raycaster, Vector2, Vector3 } from "three";
 import type { HandleName, Scene, Vec3 } from "../state/scene";
+import { isLocked } from "../state/lock";
 import type { Store } from "../state/store";
 import type { DragGuide } from "./guide";
 import type { HandlesView } from "./handles";
@@ -69,6 +70,12 @@ export function attachDrag(options: DragOptions): () => void {
   const position: [number, number, number] = [0, 0, 0];
   let drag: ActiveDrag | null = null;
   let hovered: HandleName | null = null;
+
+  /** The handle under the pointer, unless it is locked (then the pointer orbits as on the background). */
+  function pick(event: PointerEvent): HandleName | null {
+    const name = handles.pick(stage, event.clientX, event.clientY, event.pointerType);
+    return name && !isLocked(store.settings.peek(), name) ? name : null;
+  }
 
   function setHover(name: HandleName | null): void {
     if (name === hovered) return;
@@ -152,7 +159,7 @@ export function attachDrag(options: DragOptions): () => void {
       return;
     }
     if (event.pointerType === "mouse" && event.button !== 0) return;
-    const name = handles.pick(stage, event.clientX, event.clientY, event.pointerType);
+    const name = pick(event);
     if (!name) return; // the background: OrbitControls orbits, zooms and pans
     event.stopPropagation(); // capture phase on the root: the canvas (OrbitControls) never sees it
     event.preventDefault();
@@ -197,7 +204,7 @@ export function attachDrag(options: DragOptions): () => void {
       return;
     }
     if (event.pointerType === "touch" || event.buttons !== 0) return; // orbiting, or no hover on touch
-    setHover(handles.pick(stage, event.clientX, event.clientY, event.pointerType));
+    setHover(pick(event));
   }
 
   function end(event?: PointerEvent): void {

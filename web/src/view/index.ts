@@ -16,6 +16,8 @@ import { NormalView } from "./normal";
 import { RayView } from "./ray";
 import { createStage } from "./stage";
 import { TriangleView } from "./triangle";
+import { applyLook, type ViewLook } from "./theme";
+import type { ReadonlySignal } from "@preact/signals-core";
 
 export interface ViewHandle {
   /** A handle's centre in viewport CSS pixels (clientX/clientY space), null if behind the camera. */
@@ -23,13 +25,20 @@ export interface ViewHandle {
   /** The camera's unit look direction in world coordinates. */
   viewDirection(): Vec3;
   setCamera(position: Vec3, target: Vec3): void;
+  /** Renders now and returns the WebGL canvas (readable in this task) and the label layer. */
+  capture(): { canvas: HTMLCanvasElement; root: HTMLElement };
   dispose(): void;
 }
 
 /** The 3/4 view from above, in front and to the right, used at start and by "Reset view". */
 const VIEW_FROM: Vec3 = [1, -1.9, 0.95];
 
-export function mountView(container: HTMLElement, store: Store): ViewHandle {
+export interface ViewOptions {
+  /** The theme's colours and presenter mode's thicker lines (default: light, scale 1). */
+  look?: ReadonlySignal<ViewLook>;
+}
+
+export function mountView(container: HTMLElement, store: Store, options: ViewOptions = {}): ViewHandle {
   if (getComputedStyle(container).position === "static") container.style.position = "relative";
   const stage = createStage(container);
   const triangle = new TriangleView();
@@ -47,6 +56,9 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
     crossing.layout(s);
     handles.layout(s);
   });
+
+  const theme = options.look;
+  const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek())) : () => {};
 
   const hovered = signal<HandleName | null>(null);
   const disposers = [
@@ -66,6 +78,10 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
       const active = store.dragging.value ?? hovered.value;
       handles.highlight(active);
       stage.root.dataset.highlight = active ?? "";
+      stage.requestRender();
+    }),
+    effect(() => {
+      void theme?.value;
       stage.requestRender();
     }),
   ];
@@ -97,7 +113,13 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
       return [look.x, look.y, look.z];
     },
     setCamera,
+    capture() {
+      // Same frame as the read: the drawing buffer is cleared after a frame is composited.
+      stage.renderer.render(stage.scene, stage.camera);
+      return { canvas: stage.canvas, root: stage.root };
+    },
     dispose() {
+      removeLook();
       detachDrag();
       for (const dispose of disposers) dispose();
       removeLayout();

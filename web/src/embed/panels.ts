@@ -1,0 +1,36 @@
+// Which panels show: panels=verdict,solution picks them by their data-panel name; embed mode
+// without a choice shows the results only. A generated stylesheet, so panels added later
+// (the walkthrough's, say) follow the same rule.
+import { effect } from "@preact/signals-core";
+import type { Settings } from "../state/settings";
+import type { Store } from "../state/store";
+
+export const EMBED_DEFAULT_PANELS = ["verdict", "solution"] as const;
+
+/** The panel names to show, or null for all of them. */
+export function shownPanels(settings: Pick<Settings, "embed" | "panels">): readonly string[] | null {
+  return settings.panels ?? (settings.embed ? EMBED_DEFAULT_PANELS : null);
+}
+
+/** CSS hiding every [data-panel] not in `names` (names are validated: letters, digits, dashes). */
+export function panelCss(names: readonly string[] | null): string {
+  if (names === null) return "";
+  const keep = names
+    .filter((n) => /^[a-z0-9-]{1,40}$/i.test(n))
+    .map((n) => `:not([data-panel="${n}"])`)
+    .join("");
+  return `[data-panel]${keep}{display:none!important}`;
+}
+
+export function mountPanelChoice(store: Store): () => void {
+  const style = document.createElement("style");
+  style.dataset.owner = "panels";
+  document.head.append(style);
+  const stop = effect(() => {
+    style.textContent = panelCss(shownPanels(store.settings.value));
+  });
+  return () => {
+    stop();
+    style.remove();
+  };
+}

@@ -1,0 +1,75 @@
+// "Save image": a PNG of the 3D view (WebGL canvas + its HTML labels) with the numbers below it,
+// drawn on a 2D canvas, so a student's screenshot carries the verdict and α, u, v.
+import { formatNumber, formatVec } from "../state/format";
+import type { Store } from "../state/store";
+import { describeVerdict } from "../panels/describe";
+import type { ViewHandle } from "../view";
+
+/** The lines of text under the picture: the verdict and Python's numbers for this scene. */
+export function imageCaption(store: Store): string[] {
+  const result = store.result.peek();
+  const scene = store.scene.peek();
+  const lines = [describeVerdict(result, store.engine.peek()).headline];
+  if (result?.ok) {
+    const x = result.intersect;
+    lines.push(`α = ${formatNumber(x.alpha)}   u = ${formatNumber(x.u)}   v = ${formatNumber(x.v)}`);
+    if (x.point) lines.push(`p = P + αr = ${formatVec(x.point)}`);
+  }
+  lines.push(
+    `v1 = ${formatVec(scene.v1)}  v2 = ${formatVec(scene.v2)}  v3 = ${formatVec(scene.v3)}  P = ${formatVec(scene.P)}  r = ${formatVec(scene.r)}`,
+  );
+  return lines;
+}
+
+export function composeImage(view: ViewHandle, store: Store): HTMLCanvasElement {
+  const { canvas: gl, root } = view.capture();
+  const box = root.getBoundingClientRect();
+  const scale = gl.width / Math.max(1, box.width);
+  const caption = imageCaption(store);
+  const lineHeight = 22 * scale;
+  const out = document.createElement("canvas");
+  out.width = gl.width;
+  out.height = gl.height + Math.ceil(lineHeight * (caption.length + 0.8));
+  const ctx = out.getContext("2d")!;
+  const css = getComputedStyle(document.documentElement);
+  ctx.fillStyle = css.getPropertyValue("--panel").trim() || "#ffffff";
+  ctx.fillRect(0, 0, out.width, out.height);
+  ctx.drawImage(gl, 0, 0);
+
+  // The labels are HTML over the canvas: draw each visible one where it is on screen.
+  ctx.textBaseline = "middle";
+  ctx.textAlign = "center";
+  for (const label of root.querySelectorAll<HTMLElement>(".rt-label")) {
+    const r = label.getBoundingClientRect();
+    if (r.width === 0 || label.style.display === "none") continue;
+    const style = getComputedStyle(label);
+    ctx.font = `${style.fontStyle} ${style.fontWeight} ${parseFloat(style.fontSize) * scale}px ${style.fontFamily}`;
+    ctx.fillStyle = style.color;
+    const x = (r.left + r.width / 2 - box.left) * scale;
+    const y = (r.top + r.height / 2 - box.top) * scale;
+    ctx.fillText(label.textContent ?? "", x, y);
+  }
+
+  ctx.textAlign = "left";
+  ctx.fillStyle = css.getPropertyValue("--ink").trim() || "#000000";
+  caption.forEach((line, i) => {
+    ctx.font = `${i === 0 ? 700 : 500} ${(i === 0 ? 18 : 15) * scale}px system-ui, sans-serif`;
+    ctx.fillText(line, 12 * scale, gl.height + lineHeight * (i + 0.9));
+  });
+  return out;
+}
+
+/** Downloads the composed image as raytri-lab.png. */
+export async function saveImage(view: ViewHandle, store: Store): Promise<void> {
+  const canvas = composeImage(view, store);
+  const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, "image/png"));
+  if (!blob) throw new Error("the browser could not encode the image");
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement("a");
+  a.href = url;
+  a.download = "raytri-lab.png";
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}

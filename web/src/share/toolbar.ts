@@ -1,0 +1,71 @@
+// The toolbar in the top bar: presenter mode, fullscreen, theme, and sharing (copy link, save
+// image, copy as Python). Plain buttons, so Tab reaches each; the outcome is said in a status line.
+import { effect } from "@preact/signals-core";
+import { h, setText } from "../panels/dom";
+import type { Store } from "../state/store";
+import type { ViewHandle } from "../view";
+import { toggleFullscreen, togglePresent } from "../present/presenter";
+import { nextThemeChoice } from "../theme/resolve";
+import { copyText } from "./clipboard";
+import { saveImage } from "./image";
+import { permalink } from "./link";
+import { pythonSnippet } from "./python";
+
+const THEME_LABEL = { light: "Theme: light", dark: "Theme: dark", auto: "Theme: auto" } as const;
+
+export function mountToolbar(root: HTMLElement, store: Store, view: ViewHandle): () => void {
+  const status = h("span", { class: "toolbar-status", role: "status", "data-testid": "share-status" });
+  let clear: ReturnType<typeof setTimeout> | undefined;
+  const say = (text: string) => {
+    setText(status, text);
+    clearTimeout(clear);
+    clear = setTimeout(() => setText(status, ""), 4000);
+  };
+  const button = (testid: string, text: string, title: string, run: () => void | Promise<void>) => {
+    const b = h("button", { type: "button", class: "tool", "data-testid": testid, title }, text);
+    b.addEventListener("click", () => {
+      Promise.resolve()
+        .then(run)
+        .catch((err: unknown) => say(`Could not ${text.toLowerCase()}: ${err instanceof Error ? err.message : err}`));
+    });
+    return b;
+  };
+
+  const present = button("present-toggle", "Present", "Presenter mode: large type, high contrast (key P)", () =>
+    togglePresent(store),
+  );
+  const fullscreen = button("fullscreen", "Fullscreen", "Fullscreen (key F)", () => toggleFullscreen());
+  const theme = button("theme-toggle", THEME_LABEL.auto, "Light, dark, or follow the system", () => {
+    store.settings.value = { ...store.settings.value, theme: nextThemeChoice(store.settings.value.theme) };
+  });
+  const share = h(
+    "span",
+    { class: "tool-group", "data-share": "" },
+    button("copy-link", "Copy link", "Copy a link to this scene, step and mode", async () => {
+      await copyText(permalink(store));
+      say("Link copied.");
+    }),
+    button("save-image", "Save image", "Download a PNG of the view with the numbers", async () => {
+      await saveImage(view, store);
+      say("Image saved.");
+    }),
+    button("copy-python", "Copy as Python", "Copy a numpy script that computes the same α, u, v", async () => {
+      await copyText(pythonSnippet(store.scene.peek()));
+      say("Python copied: paste it into a notebook.");
+    }),
+  );
+  root.replaceChildren(present, fullscreen, theme, share, status);
+
+  const stop = effect(() => {
+    const s = store.settings.value;
+    setText(present, s.present ? "Exit presenter (P)" : "Present");
+    present.setAttribute("aria-pressed", String(s.present));
+    setText(theme, THEME_LABEL[s.theme ?? "auto"]);
+    theme.hidden = s.present; // presenter mode has its own high-contrast theme
+  });
+  return () => {
+    stop();
+    clearTimeout(clear);
+    root.replaceChildren();
+  };
+}
