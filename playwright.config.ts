@@ -18,6 +18,8 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 800 },
+    // The service worker precaches ~17 MB: only offline.spec.ts lets it run.
+    serviceWorkers: "block",
     launchOptions: { executablePath, args },
   },
   // The built site, as a user gets it (npm test builds first).

@@ -182,3 +182,20 @@ describe("SolverClient", () => {
     expect(t.engine.at(-1)?.state).toBe("loading");
   });
 });
+
+describe("SolverClient where no worker can be made", () => {
+  it("says so plainly (error state) instead of hanging or throwing", () => {
+    const engine: EngineState[] = [];
+    const client = new SolverClient({
+      createWorker: () => {
+        throw new DOMException("Script at 'x' cannot be accessed from origin 'null'.", "SecurityError");
+      },
+      init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
+      onEngine: (s) => engine.push(s),
+      onResult: () => {},
+    });
+    client.solve(DEFAULT_SCENE);
+    expect(engine.at(-1)).toMatchObject({ state: "error" });
+    expect((engine.at(-1) as { message: string }).message).toMatch(/cannot start in this frame/);
+  });
+});

@@ -1,0 +1,104 @@
+// A phone (390×844 and landscape): one finger drags a handle or orbits, two fingers zoom, and the
+// page fits the width. Touch goes through CDP's Input.dispatchTouchEvent, as a real finger would.
+import { expect, test, type CDPSession, type Page } from "@playwright/test";
+import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene } from "./app";
+
+test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
+test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+
+type Point = { x: number; y: number };
+const screen = (page: Page, name: string): Promise<Point> =>
+  page.evaluate(
+    (n) => (window as unknown as { __raytri: { view: { screenPosition(n: string): Point } } }).__raytri.view.screenPosition(n),
+    name,
+  );
+
+/** Fingers move together from `from` to `to` (one array entry per finger). */
+async function touch(cdp: CDPSession, from: Point[], to: Point[], steps = 10): Promise<void> {
+  const at = (t: number) => from.map((p, i) => ({ x: p.x + (to[i]!.x - p.x) * t, y: p.y + (to[i]!.y - p.y) * t, id: i }));
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
+  for (let s = 1; s <= steps; s++) await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(s / steps) });
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+}
+
+async function noSideScroll(page: Page): Promise<void> {
+  const { scroll, client } = await page.evaluate(() => ({
+    scroll: document.documentElement.scrollWidth,
+    client: document.documentElement.clientWidth,
+  }));
+  expect(scroll).toBeLessThanOrEqual(client);
+}
+
+test("one finger drags a vertex; Python's numbers follow", async ({ page }) => {
+  await openApp(page);
+  await settledScene(page);
+  const cdp = await page.context().newCDPSession(page);
+  const before = await currentScene(page);
+  const start = await screen(page, "v2");
+  await touch(cdp, [start], [{ x: start.x - 40, y: start.y - 30 }]);
+  const after = await currentScene(page);
+  expect(after.v2).not.toEqual(before.v2);
+  expect(after.v1).toEqual(before.v1);
+  expect(after.P).toEqual(before.P);
+  await expectPythonMatches(page);
+  await noSideScroll(page);
+  await page.screenshot({ path: test.info().outputPath("phone-390x844.png") });
+});
+
+test("a finger that lands a little beside a handle still grabs it (finger-sized targets)", async ({ page }) => {
+  await openApp(page);
+  const cdp = await page.context().newCDPSession(page);
+  const before = (await currentScene(page)).v3;
+  const v3 = await screen(page, "v3");
+  await touch(cdp, [{ x: v3.x + 14, y: v3.y + 14 }], [{ x: v3.x + 50, y: v3.y + 40 }]);
+  expect((await currentScene(page)).v3).not.toEqual(before);
+});
+
+test("one finger on the background orbits, two fingers zoom; the scene stays put", async ({ page }) => {
+  await openApp(page);
+  const cdp = await page.context().newCDPSession(page);
+  const scene = await currentScene(page);
+  const box = (await page.getByTestId("view").boundingBox())!;
+  const empty = { x: box.x + box.width - 30, y: box.y + 30 };
+  const v1Before = await screen(page, "v1");
+  await touch(cdp, [empty], [{ x: empty.x - 80, y: empty.y + 20 }]);
+  const v1Orbited = await screen(page, "v1");
+  expect(Math.hypot(v1Orbited.x - v1Before.x, v1Orbited.y - v1Before.y)).toBeGreaterThan(5);
+  expect(await currentScene(page)).toEqual(scene);
+
+  const spread = async () => {
+    const [a, b] = [await screen(page, "v1"), await screen(page, "v2")];
+    return Math.hypot(a.x - b.x, a.y - b.y);
+  };
+  const before = await spread();
+  const c = { x: box.x + box.width * 0.7, y: box.y + 40 }; // empty sky: no handle under either finger
+  await touch(
+    cdp,
+    [
+      { x: c.x - 30, y: c.y },
+      { x: c.x + 30, y: c.y },
+    ],
+    [
+      { x: c.x - 90, y: c.y },
+      { x: c.x + 90, y: c.y },
+    ],
+  );
+  expect(await spread()).toBeGreaterThan(before * 1.2); // pinched apart: closer, bigger
+  expect(await currentScene(page)).toEqual(scene);
+});
+
+test.describe("landscape", () => {
+  test.use({ viewport: { width: 844, height: 390 } });
+  test("fits the width, shows the verdict, and a finger still drags", async ({ page }) => {
+    await openApp(page);
+    await settledScene(page);
+    await noSideScroll(page);
+    await expect(page.getByTestId("verdict")).toBeVisible();
+    const cdp = await page.context().newCDPSession(page);
+    const before = (await currentScene(page)).P;
+    const P = await screen(page, "P");
+    await touch(cdp, [P], [{ x: P.x + 30, y: P.y + 20 }]);
+    expect((await currentScene(page)).P).not.toEqual(before);
+    await page.screenshot({ path: test.info().outputPath("phone-844x390.png") });
+  });
+});

@@ -1,0 +1,111 @@
+// Presenter mode by keyboard alone: P toggles it, F goes fullscreen, Tab reaches every control.
+import { expect, test } from "@playwright/test";
+import { openApp, pageErrors, settledScene } from "./app";
+
+test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
+test.use({ viewport: { width: 1920, height: 1080 } });
+
+const html = (page: import("@playwright/test").Page) => page.locator("html");
+
+test("P turns presenter mode on and off: editing chrome hidden, large type, high contrast, in the hash", async ({
+  page,
+}) => {
+  await openApp(page);
+  await settledScene(page);
+  const verdictSize = () =>
+    page.locator(".verdict-line").evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  const normal = await verdictSize();
+  await expect(page.getByTestId("input-v1-x")).toBeVisible();
+
+  await page.keyboard.press("p");
+  await expect(html(page)).toHaveAttribute("data-present", "");
+  await expect(html(page)).toHaveAttribute("data-theme", "contrast");
+  await expect(page.getByTestId("input-v1-x")).toBeHidden(); // the coordinates table is editing chrome
+  await expect(page.getByTestId("copy-link")).toBeHidden();
+  await expect(page.getByTestId("present-toggle")).toHaveText("Exit presenter (P)");
+  expect(await verdictSize()).toBeGreaterThan(normal * 1.3);
+  // α, u, v are readable from the back of a hall: at least 48 px on a 1080p projector
+  const alphaSize = await page.getByTestId("alpha").evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  expect(alphaSize).toBeGreaterThanOrEqual(48);
+  // the 3D view follows the theme
+  const viewTheme = await page.evaluate(() => {
+    const w = window as unknown as {
+      __raytri: { view: { capture(): { root: HTMLElement } } };
+    };
+    return w.__raytri.view.capture().root.dataset.theme;
+  });
+  expect(viewTheme).toBe("contrast");
+  await expect.poll(() => page.evaluate(() => location.hash)).toContain("present=1");
+  await page.screenshot({ path: test.info().outputPath("present-1920x1080.png") });
+
+  await page.keyboard.press("P");
+  await expect(html(page)).not.toHaveAttribute("data-present", "");
+  await expect(page.getByTestId("input-v1-x")).toBeVisible();
+});
+
+test("present=1 in the link opens presenter mode; F asks for fullscreen and F leaves it", async ({ page }) => {
+  await openApp(page, "#present=1");
+  await expect(html(page)).toHaveAttribute("data-present", "");
+  await page.keyboard.press("f");
+  await expect.poll(() => page.evaluate(() => document.fullscreenElement !== null)).toBe(true);
+  await page.keyboard.press("f");
+  await expect.poll(() => page.evaluate(() => document.fullscreenElement !== null)).toBe(false);
+});
+
+test("Tab reaches every control in presenter mode, and Enter on the focused button leaves it", async ({ page }) => {
+  await openApp(page, "#present=1");
+  const visibleControls = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>("button, input, a[href], [tabindex]")]
+      .filter((el) => el.offsetParent !== null && !(el as HTMLButtonElement).disabled && el.tabIndex >= 0)
+      .map((el) => el.dataset.testid ?? el.textContent?.trim() ?? el.tagName),
+  );
+  expect(visibleControls.length).toBeGreaterThanOrEqual(3);
+  const reached = new Set<string>();
+  for (let i = 0; i < visibleControls.length + 5; i++) {
+    await page.keyboard.press("Tab");
+    reached.add(
+      await page.evaluate(() => {
+        const el = document.activeElement as HTMLElement | null;
+        return el?.dataset.testid ?? el?.textContent?.trim() ?? el?.tagName ?? "";
+      }),
+    );
+  }
+  for (const control of visibleControls) expect(reached).toContain(control);
+  // keyboard only: focus the presenter button and press Enter
+  await page.getByTestId("present-toggle").focus();
+  await page.keyboard.press("Enter");
+  await expect(html(page)).not.toHaveAttribute("data-present", "");
+});
+
+test("Tab reaches every control of the normal page too", async ({ page }) => {
+  await openApp(page);
+  const controls = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>("button, input")]
+      .filter((el) => el.offsetParent !== null)
+      .map((el) => el.dataset.testid ?? el.textContent?.trim() ?? ""),
+  );
+  const reached: string[] = [];
+  // (scrollable equation boxes are focus stops too, so a few more presses)
+  for (let i = 0; i < controls.length + 6; i++) {
+    await page.keyboard.press("Tab");
+    reached.push(
+      await page.evaluate(() => {
+        const el = document.activeElement as HTMLElement | null;
+        return el?.dataset.testid ?? el?.textContent?.trim() ?? "";
+      }),
+    );
+  }
+  for (const control of controls) expect(reached).toContain(control);
+});
+
+test("a focused handle moves with the arrow keys (Shift: larger steps; Alt+↑/↓: depth)", async ({ page }) => {
+  await openApp(page);
+  await page.getByTestId("handle-P").focus();
+  await page.keyboard.press("ArrowRight");
+  await page.keyboard.press("Shift+ArrowUp");
+  await page.keyboard.press("Alt+ArrowDown");
+  const P = await page.evaluate(
+    () => (window as unknown as { __raytri: { store: { scene: { value: { P: number[] } } } } }).__raytri.store.scene.value.P,
+  );
+  expect(P).toEqual([0.6, 1.5, 1.4]);
+});

@@ -1,0 +1,85 @@
+// Sharing: "Copy link" round trip, "Copy as Python" run under CPython gives the page's α, u, v,
+// "Save image" downloads a PNG of the view with the numbers.
+import { execFileSync } from "node:child_process";
+import { existsSync, readFileSync } from "node:fs";
+import { expect, test } from "@playwright/test";
+import { currentScene, hashOf, numbers, openApp, pageErrors, settledScene } from "./app";
+
+test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
+test.use({ permissions: ["clipboard-read", "clipboard-write"] });
+
+const clipboard = (page: import("@playwright/test").Page) => page.evaluate(() => navigator.clipboard.readText());
+const SCENE = { v1: [1, -0.5, 0.25], v2: [3, 0.5, 0], v3: [0.5, 2.5, 0.75], P: [1.2, 0.7, 2.5], r: [0.05, 0.2, -1] };
+
+test("Copy link gives a link that reopens the same scene, mode and step", async ({ page, browser }) => {
+  await openApp(page, hashOf(SCENE as never) + "&mode=distance&step=2");
+  await page.getByTestId("handle-P").focus();
+  await page.keyboard.press("ArrowRight"); // a change made on the page, not in the link
+  const scene = await settledScene(page);
+  await page.getByTestId("copy-link").click();
+  await expect(page.getByTestId("share-status")).toHaveText("Link copied.");
+  const link = await clipboard(page);
+  expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/#v1=/);
+  expect(link).toContain("mode=distance");
+  expect(link).toContain("step=2");
+
+  const other = await browser.newPage();
+  await other.goto(link);
+  await expect(other.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
+  expect(await currentScene(other)).toEqual(scene);
+  const settings = await other.evaluate(
+    () =>
+      (window as unknown as { __raytri: { store: { settings: { value: { mode: string; step: number } } } } }).__raytri
+        .store.settings.value,
+  );
+  expect(settings).toMatchObject({ mode: "distance", step: 2 });
+  await other.close();
+});
+
+test("Copy as Python: the snippet, run by CPython with numpy, prints the page's α, u, v", async ({ page }) => {
+  const python = existsSync(".venv/bin/python") ? ".venv/bin/python" : "python3";
+  await openApp(page, hashOf(SCENE as never));
+  await settledScene(page);
+  const shown = await numbers(page);
+  await page.getByTestId("copy-python").click();
+  await expect(page.getByTestId("share-status")).toContainText("Python copied");
+  const code = await clipboard(page);
+  expect(code).toContain("np.linalg.inv");
+  const out = execFileSync(python, ["-c", code], { encoding: "utf8" });
+  const read = (name: string) => Number(new RegExp(`^${name} = (\\S+)$`, "m").exec(out)?.[1]);
+  expect(Math.abs(read("alpha") - shown.alpha)).toBeLessThan(1e-12 * Math.max(1, Math.abs(shown.alpha)));
+  expect(Math.abs(read("u") - shown.u)).toBeLessThan(1e-12);
+  expect(Math.abs(read("v") - shown.v)).toBeLessThan(1e-12);
+  const verdict = await page.getByTestId("verdict").getAttribute("data-value");
+  expect(out).toMatch(new RegExp(`^${verdict} `, "m"));
+});
+
+test("Save image downloads a PNG of the view with the numbers under it", async ({ page }) => {
+  await openApp(page);
+  await settledScene(page);
+  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-image").click()]);
+  expect(download.suggestedFilename()).toBe("raytri-lab.png");
+  const png = readFileSync(await download.path());
+  expect(png.subarray(1, 4).toString()).toBe("PNG");
+  const width = png.readUInt32BE(16);
+  const height = png.readUInt32BE(20);
+  const view = await page.getByTestId("view").boundingBox();
+  expect(width).toBe(Math.round(view!.width));
+  expect(height).toBeGreaterThan(Math.round(view!.height)); // the caption strip below the picture
+  // The picture is not blank: decode it in the page and count the distinct colours.
+  const colours = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement("canvas");
+    [c.width, c.height] = [img.width, img.height];
+    const ctx = c.getContext("2d")!;
+    ctx.drawImage(img, 0, 0);
+    const data = ctx.getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set<number>();
+    for (let i = 0; i < data.length; i += 4 * 97) seen.add((data[i]! << 16) | (data[i + 1]! << 8) | data[i + 2]!);
+    return seen.size;
+  }, png.toString("base64"));
+  expect(colours).toBeGreaterThan(20);
+  await download.saveAs(test.info().outputPath("save-image.png"));
+});
