@@ -24,6 +24,7 @@ export default defineConfig({
     VitePWA({
       registerType: "prompt",
       injectRegister: false,
+      includeManifestIcons: false, // public/icons is globbed below already
       manifest: {
         name: "Ray–Triangle Lab",
         short_name: "Ray–Triangle",

@@ -18,7 +18,9 @@ const appFrame = async (page: Page): Promise<Frame> => {
 const counts = (frame: Frame) =>
   frame.evaluate(() => (window as unknown as { __raytri: { embed: { counts: Counts } } }).__raytri.embed.counts);
 const frameScene = (frame: Frame) =>
-  frame.evaluate(() => (window as unknown as { __raytri: { store: { scene: { value: Scene } } } }).__raytri.store.scene.value);
+  frame.evaluate(
+    () => (window as unknown as { __raytri: { store: { scene: { value: Scene } } } }).__raytri.store.scene.value,
+  );
 const received = (page: Page) =>
   page.evaluate(() => (window as unknown as { __received: { type: string; scene?: Scene }[] }).__received);
 
@@ -178,17 +180,17 @@ test("?embed=1 in the query is accepted; panels= picks what shows; no page scrol
   expect(pageErrors(page)).toEqual([]);
 });
 
-for (const [width, height] of [
+const SIZES: [number, number][] = [
   [320, 320],
   [480, 360],
   [800, 500],
-]) {
+];
+for (const [width, height] of SIZES) {
   test(`embed fills a ${width}×${height} iframe with no page scroll`, async ({ page }) => {
     await page.goto(EXAMPLE);
-    await page.locator("#lab").evaluate((el, [w, h]) => Object.assign(el.style, { width: `${w}px`, height: `${h}px` }), [
-      width,
-      height,
-    ]);
+    await page
+      .locator("#lab")
+      .evaluate((el, [w, h]) => Object.assign(el.style, { width: `${w}px`, height: `${h}px` }), [width, height]);
     await expect(page.getByTestId("ready")).toHaveText("Python ready", { timeout: 60_000 });
     const frame = await appFrame(page);
     const inLab = page.frameLocator("#lab");

@@ -9,15 +9,20 @@ test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true
 type Point = { x: number; y: number };
 const screen = (page: Page, name: string): Promise<Point> =>
   page.evaluate(
-    (n) => (window as unknown as { __raytri: { view: { screenPosition(n: string): Point } } }).__raytri.view.screenPosition(n),
+    (n) =>
+      (window as unknown as { __raytri: { view: { screenPosition(n: string): Point } } }).__raytri.view.screenPosition(
+        n,
+      ),
     name,
   );
 
 /** Fingers move together from `from` to `to` (one array entry per finger). */
 async function touch(cdp: CDPSession, from: Point[], to: Point[], steps = 10): Promise<void> {
-  const at = (t: number) => from.map((p, i) => ({ x: p.x + (to[i]!.x - p.x) * t, y: p.y + (to[i]!.y - p.y) * t, id: i }));
+  const at = (t: number) =>
+    from.map((p, i) => ({ x: p.x + (to[i]!.x - p.x) * t, y: p.y + (to[i]!.y - p.y) * t, id: i }));
   await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
-  for (let s = 1; s <= steps; s++) await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(s / steps) });
+  for (let s = 1; s <= steps; s++)
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(s / steps) });
   await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
 }
 

@@ -12,8 +12,7 @@ test("P turns presenter mode on and off: editing chrome hidden, large type, high
 }) => {
   await openApp(page);
   await settledScene(page);
-  const verdictSize = () =>
-    page.locator(".verdict-line").evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  const verdictSize = () => page.locator(".verdict-line").evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
   const normal = await verdictSize();
   await expect(page.getByTestId("input-v1-x")).toBeVisible();
 
@@ -105,7 +104,9 @@ test("a focused handle moves with the arrow keys (Shift: larger steps; Alt+â†‘/â
   await page.keyboard.press("Shift+ArrowUp");
   await page.keyboard.press("Alt+ArrowDown");
   const P = await page.evaluate(
-    () => (window as unknown as { __raytri: { store: { scene: { value: { P: number[] } } } } }).__raytri.store.scene.value.P,
+    () =>
+      (window as unknown as { __raytri: { store: { scene: { value: { P: number[] } } } } }).__raytri.store.scene.value
+        .P,
   );
   expect(P).toEqual([0.6, 1.5, 1.4]);
 });

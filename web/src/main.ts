@@ -15,6 +15,7 @@ import { mountTheme } from "./theme";
 import { registerPresenterKeys } from "./present/presenter";
 import { mountToolbar } from "./share/toolbar";
 import { registerOffline } from "./offline/register";
+import { keepScrollersFocusable } from "./a11y/scrollers";
 
 // ?embed=1 (and any other setting) in the query counts as if it were in the hash.
 const merged = mergeQueryIntoHash(location.search, location.hash);
@@ -46,6 +47,7 @@ mountToolbar(byId("toolbar"), store, view);
 registerPresenterKeys(store);
 const embed = connectBridge(store);
 registerOffline(byId("update"));
+keepScrollersFocusable(store);
 
 // Test and debugging hook: the store (read-only use), the view's projection, the solver client,
 // the embedding bridge's message counts.
