@@ -60,7 +60,7 @@ test("Tab reaches every control in presenter mode, and Enter on the focused butt
   );
   expect(visibleControls.length).toBeGreaterThanOrEqual(3);
   const reached = new Set<string>();
-  for (let i = 0; i < visibleControls.length + 5; i++) {
+  for (let i = 0; i < 80 && !visibleControls.every((c) => reached.has(c)); i++) {
     await page.keyboard.press("Tab");
     reached.add(
       await page.evaluate(() => {
@@ -84,8 +84,8 @@ test("Tab reaches every control of the normal page too", async ({ page }) => {
       .map((el) => el.dataset.testid ?? el.textContent?.trim() ?? ""),
   );
   const reached: string[] = [];
-  // (scrollable equation boxes are focus stops too, so a few more presses)
-  for (let i = 0; i < controls.length + 6; i++) {
+  // (boxes that scroll are focus stops too, so keep going until every control was reached)
+  for (let i = 0; i < 80 && !controls.every((c) => reached.includes(c)); i++) {
     await page.keyboard.press("Tab");
     reached.push(
       await page.evaluate(() => {
