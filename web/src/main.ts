@@ -2,7 +2,6 @@
 import "./style.css";
 import { createStore } from "./state/store";
 import { parseHash } from "./state/hash";
-import { applyPaletteToCss } from "./state/palette";
 import { connectSolver } from "./solver";
 import { mountView } from "./view";
 import { mountCoordinates } from "./inputs/coordinates";
@@ -10,15 +9,27 @@ import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
 import { mountPanels } from "./panels";
 import { mountLesson } from "./lesson";
+import { mergeQueryIntoHash } from "./embed/params";
+import { connectBridge } from "./embed/bridge";
+import { mountPanelChoice } from "./embed/panels";
+import { mountTheme } from "./theme";
+import { registerPresenterKeys } from "./present/presenter";
+import { mountToolbar } from "./share/toolbar";
+import { registerOffline } from "./offline/register";
+import { keepScrollersFocusable } from "./a11y/scrollers";
 
-applyPaletteToCss();
+// ?embed=1 (and any other setting) in the query counts as if it were in the hash.
+const merged = mergeQueryIntoHash(location.search, location.hash);
+if (merged !== location.hash) history.replaceState(history.state, "", merged);
 const initial = parseHash(location.hash);
 const store = createStore(initial.scene, initial.settings);
 store.notices.value = initial.problems;
 const byId = (id: string) => document.getElementById(id)!;
+const theme = mountTheme(store);
+mountPanelChoice(store);
 
 // The view first: the scene is draggable while Python is still loading.
-const view = mountView(byId("stage"), store);
+const view = mountView(byId("stage"), store, { look: theme.look });
 const solver = connectSolver(store);
 mountPanels(
   store,
@@ -44,6 +55,12 @@ const lesson = mountLesson(store, view, solver, {
   stage: byId("stage"),
 });
 syncHash(store);
+mountToolbar(byId("toolbar"), store, view);
+registerPresenterKeys(store);
+const embed = connectBridge(store);
+registerOffline(byId("update"));
+keepScrollersFocusable(store);
 
-// Test and debugging hook: the store (read-only use), the view's projection, the solver client.
-Object.assign(window, { __raytri: { store, view, solver, python: lesson.python } });
+// Test and debugging hook: the store (read-only use), the view's projection, the solver client,
+// the Python tab's files, the embedding bridge's message counts.
+Object.assign(window, { __raytri: { store, view, solver, python: lesson.python, embed } });
