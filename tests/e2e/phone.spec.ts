@@ -64,7 +64,7 @@ test("one finger on the background orbits, two fingers zoom; the scene stays put
   const cdp = await page.context().newCDPSession(page);
   const scene = await currentScene(page);
   const box = (await page.getByTestId("view").boundingBox())!;
-  const empty = { x: box.x + box.width - 30, y: box.y + 30 };
+  const empty = { x: box.x + box.width - 30, y: box.y + 95 }; // sky, below the corner buttons
   const v1Before = await screen(page, "v1");
   await touch(cdp, [empty], [{ x: empty.x - 80, y: empty.y + 20 }]);
   const v1Orbited = await screen(page, "v1");
@@ -76,7 +76,7 @@ test("one finger on the background orbits, two fingers zoom; the scene stays put
     return Math.hypot(a.x - b.x, a.y - b.y);
   };
   const before = await spread();
-  const c = { x: box.x + box.width * 0.7, y: box.y + 40 }; // empty sky: no handle under either finger
+  const c = { x: box.x + box.width * 0.7, y: box.y + 95 }; // empty sky: no handle or button under either finger
   await touch(
     cdp,
     [
