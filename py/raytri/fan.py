@@ -5,6 +5,8 @@ after a call (it destroys the one proxy the call returns) and the arrays reach t
 typed arrays without a per-number conversion.
 """
 
+import json
+
 import numpy as np
 
 from .many import intersect_many
@@ -36,15 +38,17 @@ def layout(n_rays: int) -> dict[str, tuple[int, int]]:
     }
 
 
-def fan_bytes(P: object, v1: object, v2: object, v3: object, directions: bytes) -> bytes:
+def fan_bytes(scene_json: str, directions: object) -> bytes:
     """Solve every ray P + αR_i with :func:`raytri.many.intersect_many`; pack the arrays.
 
     Parameters
     ----------
-    P, v1, v2, v3 : array_like
-        The ray's origin and the triangle's vertices, 3 finite numbers each.
+    scene_json : str
+        The scene as JSON, ``{"P": […], "v1": […], "v2": […], "v3": […]}`` (r is not used:
+        the directions replace it).
     directions : bytes
-        N directions as 3N little-endian float64 (x, y, z per ray).
+        N directions as 3N little-endian float64 (x, y, z per ray); in Pyodide also a
+        JavaScript Uint8Array (read with its ``to_bytes()``).
 
     Returns
     -------
@@ -57,6 +61,12 @@ def fan_bytes(P: object, v1: object, v2: object, v3: object, directions: bytes) 
     ValueError
         If the directions are not a whole number of float64 triples, or an input is invalid.
     """
+    if hasattr(directions, "to_bytes"):  # a JsProxy of a Uint8Array, copied once
+        directions = directions.to_bytes()
+    scene = json.loads(scene_json)
+    if not isinstance(scene, dict):
+        raise ValueError("the scene must be a JSON object")
+    P, v1, v2, v3 = (scene.get(key) for key in ("P", "v1", "v2", "v3"))
     if len(directions) % 24:
         raise ValueError("the directions must be whole float64 triples")
     R = np.frombuffer(directions, dtype="<f8").reshape(-1, 3)

@@ -150,7 +150,8 @@ def test_fan_bytes_packs_the_arrays_as_layout_says():
     from raytri.fan import fan_bytes, layout
 
     R = np.array([[0, 0, -1], [1, 1, -1], [1, 0, 0]], dtype="<f8")
-    out = fan_bytes([0.25, 0.25, 1], [0, 0, 0], [1, 0, 0], [0, 1, 0], R.tobytes())
+    scene = '{"P": [0.25, 0.25, 1], "v1": [0, 0, 0], "v2": [1, 0, 0], "v3": [0, 1, 0]}'
+    out = fan_bytes(scene, R.tobytes())
     parts = layout(3)
     assert len(out) == 38 * 3
 
@@ -163,4 +164,4 @@ def test_fan_bytes_packs_the_arrays_as_layout_says():
     np.testing.assert_array_equal(read("code", np.uint8), many.code)
     np.testing.assert_allclose(read("point", "<f4")[:3], [0.25, 0.25, 0])
     with pytest.raises(ValueError, match="triples"):
-        fan_bytes([0, 0, 1], [0, 0, 0], [1, 0, 0], [0, 1, 0], b"123")
+        fan_bytes(scene, b"123")

@@ -3,6 +3,8 @@
 // scenes replace each other, so a drag storm builds no queue and the last scene always wins.
 import type { EngineState, Result, SolverAnswer } from "../state/result";
 import { sameScene, type Scene } from "../state/scene";
+import type { FanResult } from "../state/fan";
+import { FanChannel, type FanJob } from "./fan-channel";
 import type { FromWorker, ToWorker, WorkerLike } from "./protocol";
 
 export interface SolverClientOptions {
@@ -16,6 +18,15 @@ export interface SolverClientOptions {
   startTimeoutMs?: number;
   /** More automatic restarts than this within a minute end in the error state (no loop). */
   maxRestarts?: number;
+  /** Ray fans (mode=fan): answers and refusals. */
+  onFan?: (result: FanResult) => void;
+  onFanError?: (job: FanJob, message: string) => void;
+  fanTimeoutMs?: number;
+  /**
+   * While idle, ping the worker this often and restart it if a ping is not answered within
+   * 3 × this, so a worker that died silently (terminated) is noticed without a request. 0 = off.
+   */
+  heartbeatMs?: number;
 }
 
 interface InFlight {
@@ -35,12 +46,33 @@ export class SolverClient {
   private readonly solveTimeoutMs: number;
   private readonly startTimeoutMs: number;
   private readonly maxRestarts: number;
+  private readonly fanChannel: FanChannel;
+  private heartbeat: ReturnType<typeof setInterval> | null = null;
+  private pingSentAt: number | null = null;
 
   constructor(private readonly options: SolverClientOptions) {
     this.solveTimeoutMs = options.solveTimeoutMs ?? 5000;
     this.startTimeoutMs = options.startTimeoutMs ?? 120_000;
     this.maxRestarts = options.maxRestarts ?? 3;
+    this.fanChannel = new FanChannel({
+      send: (message, transfer) => this.worker?.postMessage(message, transfer),
+      onResult: (result) => options.onFan?.(result),
+      onError: (job, message) => options.onFanError?.(job, message),
+      onTimeout: (why) => this.crashed(this.worker, why),
+      timeoutMs: options.fanTimeoutMs ?? 15_000,
+    });
     this.boot("Loading Python (Pyodide) and numpy…");
+  }
+
+  /** Ask for a ray fan; latest wins, one in flight, independent of single solves. */
+  fan(job: FanJob | null): void {
+    if (job) this.fanChannel.request(job);
+    else this.fanChannel.cancel();
+  }
+
+  /** Test hook: end the worker the way a crash would, without telling the client. */
+  killWorkerForTest(): void {
+    this.worker?.terminate();
   }
 
   /** Ask for the answer to `scene`. Cheap to call on every pointer move. */
@@ -69,10 +101,13 @@ export class SolverClient {
     worker.onmessageerror = () => this.crashed(worker, "a message from Python could not be read");
     this.arm(this.startTimeoutMs, () => this.fail("Python took too long to start. Check the connection and retry."));
     worker.postMessage(this.options.init);
+    this.startHeartbeat();
   }
 
   private stopWorker(): void {
     this.clearTimer();
+    this.stopHeartbeat();
+    this.fanChannel.setReady(false);
     if (this.worker) {
       this.worker.onmessage = this.worker.onerror = this.worker.onmessageerror = null;
       this.worker.terminate();
@@ -94,6 +129,13 @@ export class SolverClient {
         this.ready = true;
         this.options.onEngine({ state: "ready", versions: message.versions, startMs: message.startMs });
         this.pump();
+        this.fanChannel.setReady(true);
+        break;
+      case "fan-answer":
+        this.fanChannel.receive(message);
+        break;
+      case "pong":
+        this.pingSentAt = null;
         break;
       case "failed":
         this.fail(message.message);
@@ -140,6 +182,28 @@ export class SolverClient {
     if (this.inFlight && !this.pending) this.pending = this.inFlight.scene;
     this.stopWorker();
     this.options.onEngine({ state: "error", message });
+  }
+
+  /** Idle liveness check: a terminated worker sends nothing, so ask it to answer. */
+  private startHeartbeat(): void {
+    const every = this.options.heartbeatMs ?? 0;
+    if (!every) return;
+    this.pingSentAt = null;
+    this.heartbeat = setInterval(() => {
+      if (!this.ready || !this.worker || this.inFlight || this.fanChannel.busy) return;
+      if (this.pingSentAt === null) {
+        this.pingSentAt = Date.now();
+        this.worker.postMessage({ type: "ping", id: this.pingSentAt });
+      } else if (Date.now() - this.pingSentAt > 3 * every) {
+        this.crashed(this.worker, "the worker stopped answering");
+      }
+    }, every);
+  }
+
+  private stopHeartbeat(): void {
+    if (this.heartbeat !== null) clearInterval(this.heartbeat);
+    this.heartbeat = null;
+    this.pingSentAt = null;
   }
 
   private arm(ms: number, onTimeout: () => void): void {

@@ -11,17 +11,41 @@ export interface SolverSource {
 }
 
 export type ToWorker =
-  { type: "init"; indexURL: string; sources: SolverSource[] } | { type: "solve"; id: number; scene: Scene };
+  | { type: "init"; indexURL: string; sources: SolverSource[] }
+  | { type: "solve"; id: number; scene: Scene }
+  | FanRequest
+  | { type: "ping"; id: number };
+
+/** A ray fan (mode=fan): N directions as 3N float64, transferred (not copied) to the worker. */
+export interface FanRequest {
+  type: "fan";
+  id: number;
+  scene: Scene;
+  directions: Float64Array;
+}
+
+/** The fan's arrays as one buffer in raytri.fan.layout's order, transferred back. */
+export interface FanAnswer {
+  type: "fan-answer";
+  id: number;
+  /** null when Python refused the request (error says why). */
+  buffer: ArrayBuffer | null;
+  error?: string;
+  count: number;
+  ms: number;
+}
 
 export type FromWorker =
   | { type: "progress"; stage: string; progress: number }
   | { type: "ready"; versions: Record<string, string>; startMs: number }
   | { type: "answer"; id: number; json: string; ms: number }
-  | { type: "failed"; message: string };
+  | { type: "failed"; message: string }
+  | FanAnswer
+  | { type: "pong"; id: number };
 
 /** The minimal Worker surface the client uses, so tests can pass a fake. */
 export interface WorkerLike {
-  postMessage(message: ToWorker): void;
+  postMessage(message: ToWorker, transfer?: Transferable[]): void;
   terminate(): void;
   onmessage: ((event: MessageEvent<FromWorker>) => void) | null;
   onerror: ((event: ErrorEvent | Event) => void) | null;

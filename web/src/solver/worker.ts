@@ -1,15 +1,18 @@
 /// <reference lib="webworker" />
 // The Pyodide side: load the runtime and numpy from the app's own pyodide/ folder, write the
-// py/raytri files into Python's file system, then answer solve requests with raytri.web.solve.
+// py/raytri files into Python's file system, then answer solve requests with raytri.web.solve
+// and ray fans (mode=fan) with raytri.fan.fan_bytes.
 import { loadPyodide, type PyodideAPI } from "pyodide";
-import type { FromWorker, SolverSource, ToWorker } from "./protocol";
+import type { FanRequest, FromWorker, SolverSource, ToWorker } from "./protocol";
 
 declare const self: DedicatedWorkerGlobalScope;
 
 const PACKAGE_DIR = "/home/pyodide/raytri";
 let solve: ((sceneJson: string) => string) | null = null;
+/** raytri.fan.fan_bytes; it returns a PyProxy of bytes, destroyed after every call. */
+let fanBytes: ((...args: unknown[]) => { toJs(): Uint8Array; destroy(): void }) | null = null;
 
-const post = (message: FromWorker) => self.postMessage(message);
+const post = (message: FromWorker, transfer: Transferable[] = []) => self.postMessage(message, transfer);
 const progress = (stage: string, fraction: number) => post({ type: "progress", stage, progress: fraction });
 
 async function fetchSources(sources: SolverSource[]): Promise<[string, string][]> {
@@ -22,6 +25,7 @@ async function fetchSources(sources: SolverSource[]): Promise<[string, string][]
   );
 }
 
+/** Start-up: the runtime, numpy and the solver files are all requested at once (no chain). */
 async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   const t0 = performance.now();
   progress("Loading Python (Pyodide) and numpy…", 0.1);
@@ -36,8 +40,9 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   progress("Loading the solver (py/raytri)…", 0.85);
   pyodide.FS.mkdirTree(PACKAGE_DIR);
   for (const [name, text] of await files) pyodide.FS.writeFile(`${PACKAGE_DIR}/${name}`, text);
-  // Kept for the worker's lifetime: the one long-lived proxy; every call passes strings only.
+  // Kept for the worker's lifetime: the long-lived proxies; solve passes strings only.
   solve = pyodide.runPython("import raytri.web\nraytri.web.solve") as (sceneJson: string) => string;
+  fanBytes = pyodide.runPython("import raytri.fan\nraytri.fan.fan_bytes") as typeof fanBytes;
   const versions = JSON.parse(
     pyodide.runPython(
       "import json, sys, numpy, raytri; json.dumps({'python': sys.version.split()[0], " +
@@ -46,6 +51,26 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   ) as Record<string, string>;
   versions.pyodide = pyodide.version;
   post({ type: "ready", versions, startMs: performance.now() - t0 });
+}
+
+/** One ray fan: directions in as bytes, every array back in one transferred buffer. */
+function answerFan(message: FanRequest): void {
+  const t = performance.now();
+  const count = message.directions.length / 3;
+  let bytes: { toJs(): Uint8Array; destroy(): void } | null = null;
+  try {
+    if (!fanBytes) throw new Error("the solver is not loaded");
+    const directions = new Uint8Array(message.directions.buffer, message.directions.byteOffset, count * 24);
+    bytes = fanBytes(JSON.stringify(message.scene), directions);
+    const out = bytes.toJs(); // a copy in JS memory; the Python bytes go with destroy()
+    post({ type: "fan-answer", id: message.id, buffer: out.buffer as ArrayBuffer, count, ms: performance.now() - t }, [
+      out.buffer as ArrayBuffer,
+    ]);
+  } catch (err) {
+    post({ type: "fan-answer", id: message.id, buffer: null, error: String(err), count, ms: performance.now() - t });
+  } finally {
+    bytes?.destroy();
+  }
 }
 
 self.onmessage = (event: MessageEvent<ToWorker>) => {
@@ -64,5 +89,9 @@ self.onmessage = (event: MessageEvent<ToWorker>) => {
       json = JSON.stringify({ ok: false, error: `The solver raised an error: ${String(err)}` });
     }
     post({ type: "answer", id: message.id, json, ms: performance.now() - t });
+  } else if (message.type === "fan") {
+    answerFan(message);
+  } else if (message.type === "ping") {
+    post({ type: "pong", id: message.id });
   }
 };

@@ -8,6 +8,11 @@ export const COLORS = {
   P: "#111827", // the ray's origin
   point: "#be123c", // the crossing point
   triangle: "#64748b",
+  // The ray fan (mode=fan): a hit, and the lecture's test each miss failed first.
+  fanInside: "#be123c", // like the crossing point
+  fanU: "#1d4ed8", // u < 0: u multiplies e12, so e12's blue
+  fanV: "#047857", // v < 0: v multiplies e13, so e13's green
+  fanSum: "#a16207", // u + v > 1: beyond the edge e23, amber
 } as const;
 
 export type ColorName = keyof typeof COLORS;

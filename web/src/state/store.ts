@@ -1,6 +1,7 @@
 // The one store. Inputs write `scene`; the solver client writes `result` and `engine`;
 // the view and the panels only read (subscribe with effect() from @preact/signals-core).
 import { signal, type Signal } from "@preact/signals-core";
+import type { FanResult } from "./fan";
 import type { EngineState, Result } from "./result";
 import type { HandleName, Scene } from "./scene";
 import { DEFAULT_SETTINGS, type Settings } from "./settings";
@@ -16,6 +17,8 @@ export interface Store {
   notices: Signal<readonly string[]>;
   /** The handle being dragged right now, if any (the view highlights it, the hash waits). */
   dragging: Signal<HandleName | null>;
+  /** Python's latest ray fan (mode=fan), tagged with its Scene; null outside fan mode. */
+  fan: Signal<FanResult | null>;
 }
 
 export function createStore(scene: Scene, settings: Settings = DEFAULT_SETTINGS): Store {
@@ -26,5 +29,6 @@ export function createStore(scene: Scene, settings: Settings = DEFAULT_SETTINGS)
     engine: signal({ state: "loading", stage: "Starting Python…", progress: 0 }),
     notices: signal([]),
     dragging: signal(null),
+    fan: signal(null),
   };
 }

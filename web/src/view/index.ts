@@ -16,6 +16,8 @@ import { NormalView } from "./normal";
 import { RayView } from "./ray";
 import { createStage } from "./stage";
 import { TriangleView } from "./triangle";
+import { FanView } from "./fan";
+import { mountFanLegend } from "./fan-legend";
 
 export interface ViewHandle {
   /** A handle's centre in viewport CSS pixels (clientX/clientY space), null if behind the camera. */
@@ -38,6 +40,8 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
   const crossing = new CrossingView();
   const handles = new HandlesView();
   const guide = new DragGuide();
+  const fan = new FanView();
+  stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
 
   const removeLayout = stage.onLayout((s) => {
@@ -62,6 +66,11 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
       crossing.update(store.result.value, store.scene.value);
       stage.requestRender();
     }),
+    effect(() => {
+      fan.update(store.fan.value, store.scene.value);
+      stage.requestRender();
+    }),
+    mountFanLegend(stage.root, store),
     effect(() => {
       const active = store.dragging.value ?? hovered.value;
       handles.highlight(active);
@@ -102,6 +111,7 @@ export function mountView(container: HTMLElement, store: Store): ViewHandle {
       for (const dispose of disposers) dispose();
       removeLayout();
       removeHint();
+      fan.dispose();
       stage.dispose();
     },
   };

@@ -1,0 +1,93 @@
+// The fan's legend over the stage (mode=fan): what each colour means, in words, with the count
+// of rays, and the number of rays N (1 … 100,000, kept in the hash as rays=N).
+// Plain DOM, text through textContent only.
+import { effect } from "@preact/signals-core";
+import { FAN_CODES, type FanCode } from "../state/fan";
+import { MAX_RAYS } from "../state/settings";
+import { sameScene } from "../state/scene";
+import type { Store } from "../state/store";
+import { FAN_COLORS } from "./fan";
+
+const ROWS: { code: FanCode; text: string; testid: string }[] = [
+  { code: "inside", text: "hit: inside the triangle", testid: "inside" },
+  { code: "u < 0", text: "miss: u < 0", testid: "u-negative" },
+  { code: "v < 0", text: "miss: v < 0", testid: "v-negative" },
+  { code: "u + v > 1", text: "miss: u + v > 1", testid: "sum-above-one" },
+  { code: "parallel", text: "parallel to the plane", testid: "parallel" },
+];
+
+export function mountFanLegend(root: HTMLElement, store: Store): () => void {
+  const box = document.createElement("div");
+  box.className = "rt-fan-legend";
+  box.dataset.testid = "fan";
+  box.setAttribute("aria-label", "Ray fan legend");
+
+  const label = document.createElement("label");
+  label.className = "rt-fan-count";
+  label.append("Rays N = ");
+  const input = document.createElement("input");
+  input.type = "number";
+  input.min = "1";
+  input.max = String(MAX_RAYS);
+  input.step = "1";
+  input.dataset.testid = "fan-rays";
+  label.append(input);
+  input.addEventListener("change", () => {
+    const n = Math.round(Number(input.value));
+    if (!Number.isFinite(n) || n < 1 || n > MAX_RAYS) {
+      input.value = String(store.settings.peek().rays);
+      return;
+    }
+    store.settings.value = { ...store.settings.peek(), rays: n };
+  });
+
+  const list = document.createElement("ul");
+  const counts = new Map<FanCode, HTMLElement>();
+  for (const row of ROWS) {
+    const item = document.createElement("li");
+    const swatch = document.createElement("span");
+    swatch.className = "rt-fan-swatch";
+    const index = FAN_CODES.indexOf(row.code);
+    const color = FAN_COLORS[index as 0 | 1 | 2 | 3];
+    if (color) swatch.style.background = color;
+    else swatch.classList.add("rt-fan-swatch--none");
+    const text = document.createElement("span");
+    text.textContent = row.text;
+    const count = document.createElement("span");
+    count.className = "rt-fan-n";
+    count.dataset.testid = `fan-${row.testid}`;
+    counts.set(row.code, count);
+    item.append(swatch, text, count);
+    list.append(item);
+  }
+  const note = document.createElement("p");
+  note.className = "rt-fan-note";
+  note.textContent = "faint: crossing behind P";
+  const time = document.createElement("p");
+  time.className = "rt-fan-note";
+  box.append(label, list, note, time);
+  root.append(box);
+
+  const stop = effect(() => {
+    const on = store.settings.value.mode === "fan";
+    box.hidden = !on;
+    if (document.activeElement !== input) input.value = String(store.settings.value.rays);
+    const fan = store.fan.value;
+    const current = fan !== null && sameScene(fan.scene, store.scene.value) && fan.count === store.settings.value.rays;
+    box.dataset.current = String(current);
+    box.dataset.count = fan ? String(fan.count) : "";
+    box.dataset.scene = fan ? JSON.stringify(fan.scene) : "";
+    for (const [code, el] of counts) {
+      const n = fan ? fan.counts[code] : null;
+      el.textContent = n === null ? "…" : n.toLocaleString("en-US");
+      el.dataset.value = n === null ? "" : String(n);
+    }
+    time.textContent = fan
+      ? `${fan.count.toLocaleString("en-US")} rays solved by numpy in ${fan.ms.toFixed(1)} ms`
+      : "solving…";
+  });
+  return () => {
+    stop();
+    box.remove();
+  };
+}
