@@ -1,0 +1,139 @@
+// The client's ray-fan channel and its idle heartbeat (see client.test.ts for single solves).
+import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { SolverClient } from "../../web/src/solver/client";
+import type { FromWorker, ToWorker, WorkerLike } from "../../web/src/solver/protocol";
+import type { EngineState } from "../../web/src/state/result";
+import type { FanResult } from "../../web/src/state/fan";
+import { DEFAULT_SCENE, moveHandle, type Scene } from "../../web/src/state/scene";
+
+class FakeWorker implements WorkerLike {
+  sent: ToWorker[] = [];
+  transfers: Transferable[][] = [];
+  onmessage: ((event: MessageEvent<FromWorker>) => void) | null = null;
+  onerror: ((event: ErrorEvent | Event) => void) | null = null;
+  onmessageerror: ((event: MessageEvent) => void) | null = null;
+  terminated = false;
+  postMessage(message: ToWorker, transfer: Transferable[] = []): void {
+    this.sent.push(message);
+    this.transfers.push(transfer);
+  }
+  terminate(): void {
+    this.terminated = true;
+  }
+  emit(message: FromWorker): void {
+    this.onmessage?.({ data: message } as MessageEvent<FromWorker>);
+  }
+  of<T extends ToWorker["type"]>(type: T) {
+    return this.sent.filter((m): m is Extract<ToWorker, { type: T }> => m.type === type);
+  }
+  answerFan(): void {
+    const last = this.of("fan").at(-1)!;
+    const count = last.directions.length / 3;
+    this.emit({ type: "fan-answer", id: last.id, buffer: new ArrayBuffer(38 * count), count, ms: 1 });
+  }
+}
+
+const at = (x: number): Scene => moveHandle(DEFAULT_SCENE, "P", [x, 0, 1]);
+
+function setup(heartbeatMs = 0) {
+  const workers: FakeWorker[] = [];
+  const engine: EngineState[] = [];
+  const fans: FanResult[] = [];
+  const client = new SolverClient({
+    createWorker: () => {
+      const w = new FakeWorker();
+      workers.push(w);
+      return w;
+    },
+    init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
+    onEngine: (s) => engine.push(s),
+    onResult: () => undefined,
+    onFan: (f) => fans.push(f),
+    solveTimeoutMs: 1000,
+    fanTimeoutMs: 2000,
+    heartbeatMs,
+  });
+  const worker = () => workers.at(-1)!;
+  const ready = () => worker().emit({ type: "ready", versions: {}, startMs: 1 });
+  return { client, workers, worker, engine, fans, ready };
+}
+
+beforeEach(() => vi.useFakeTimers());
+afterEach(() => vi.useRealTimers());
+
+describe("SolverClient ray fans", () => {
+  it("waits for ready, keeps one fan in flight, and the latest request wins", () => {
+    const t = setup();
+    t.client.fan({ scene: at(1), count: 10 });
+    expect(t.worker().of("fan")).toHaveLength(0);
+    t.ready();
+    expect(t.worker().of("fan")).toHaveLength(1);
+    for (let x = 2; x <= 50; x++) t.client.fan({ scene: at(x), count: 10 });
+    expect(t.worker().of("fan")).toHaveLength(1);
+    t.worker().answerFan();
+    expect(t.fans.map((f) => f.scene.P[0])).toEqual([1]);
+    const sent = t.worker().of("fan");
+    expect(sent).toHaveLength(2);
+    expect(sent[1]!.scene.P[0]).toBe(50);
+    t.worker().answerFan();
+    expect(t.fans.at(-1)!.scene.P[0]).toBe(50);
+  });
+
+  it("transfers the directions' buffer instead of copying it", () => {
+    const t = setup();
+    t.ready();
+    t.client.fan({ scene: at(1), count: 7 });
+    const i = t.worker().sent.findIndex((m) => m.type === "fan");
+    const message = t.worker().sent[i] as Extract<ToWorker, { type: "fan" }>;
+    expect(message.directions.length).toBe(21);
+    expect(t.worker().transfers[i]).toEqual([message.directions.buffer]);
+  });
+
+  it("re-sends an unanswered fan to the new worker after a restart", () => {
+    const t = setup();
+    t.ready();
+    t.client.fan({ scene: at(3), count: 5 });
+    vi.advanceTimersByTime(2500); // fan timeout: the worker is replaced
+    expect(t.workers).toHaveLength(2);
+    expect(t.workers[0]!.terminated).toBe(true);
+    t.ready();
+    expect(
+      t
+        .worker()
+        .of("fan")
+        .map((m) => m.scene.P[0]),
+    ).toEqual([3]);
+  });
+
+  it("sends nothing more once fan mode ends", () => {
+    const t = setup();
+    t.client.fan({ scene: at(1), count: 5 });
+    t.client.fan(null);
+    t.ready();
+    expect(t.worker().of("fan")).toHaveLength(0);
+  });
+});
+
+describe("SolverClient heartbeat", () => {
+  it("pings an idle worker and restarts one that stopped answering", () => {
+    const t = setup(100);
+    t.ready();
+    vi.advanceTimersByTime(100);
+    const pings = t.worker().of("ping");
+    expect(pings).toHaveLength(1);
+    t.worker().emit({ type: "pong", id: pings[0]!.id });
+    vi.advanceTimersByTime(200);
+    expect(t.workers).toHaveLength(1); // it answered: no restart
+    vi.advanceTimersByTime(500); // the next ping is never answered
+    expect(t.workers).toHaveLength(2);
+    expect(t.engine.at(-1)).toMatchObject({ state: "loading" });
+    expect((t.engine.at(-1) as { stage: string }).stage).toMatch(/stopped answering/);
+  });
+
+  it("is off by default", () => {
+    const t = setup(0);
+    t.ready();
+    vi.advanceTimersByTime(10_000);
+    expect(t.worker().of("ping")).toHaveLength(0);
+  });
+});
