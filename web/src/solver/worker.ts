@@ -25,6 +25,28 @@ async function fetchSources(sources: SolverSource[]): Promise<[string, string][]
   );
 }
 
+/**
+ * Rejects when the runtime cannot start. A missing or corrupt pyodide.asm.wasm makes Emscripten
+ * only warn ("wasm instantiation failed!") and abort inside a promise loadPyodide never settles,
+ * so the warning and any unhandled rejection during start-up are turned into an error here.
+ */
+let starting = true;
+function startFailure(): Promise<never> {
+  return new Promise((_, reject) => {
+    const warn = console.warn.bind(console);
+    console.warn = (...args: unknown[]) => {
+      warn(...args);
+      const text = args.map(String).join(" ");
+      if (starting && /instantiation failed|HTTP status code is not ok|Aborted/i.test(text)) reject(new Error(text));
+    };
+    self.addEventListener("unhandledrejection", (event) => {
+      if (!starting) return;
+      event.preventDefault();
+      reject(event.reason instanceof Error ? event.reason : new Error(String(event.reason)));
+    });
+  });
+}
+
 /** Start-up: the runtime, numpy and the solver files are all requested at once (no chain). */
 async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   const t0 = performance.now();
@@ -33,9 +55,13 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   const files = fetchSources(sources);
   let pyodide: PyodideAPI;
   try {
-    pyodide = await loadPyodide({ indexURL, packages: ["numpy"] });
+    pyodide = await Promise.race([loadPyodide({ indexURL, packages: ["numpy"] }), startFailure()]);
   } catch (err) {
     throw new Error(`Python (Pyodide) or numpy failed to load from ${indexURL}: ${String(err)}`);
+  }
+  // A missing or corrupt wheel does not make loadPyodide fail; it only reports the error.
+  if (!("numpy" in pyodide.loadedPackages)) {
+    throw new Error(`numpy failed to load from ${indexURL}: the file is missing or corrupt`);
   }
   progress("Loading the solver (py/raytri)…", 0.85);
   pyodide.FS.mkdirTree(PACKAGE_DIR);
@@ -50,6 +76,7 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
     ) as string,
   ) as Record<string, string>;
   versions.pyodide = pyodide.version;
+  starting = false;
   post({ type: "ready", versions, startMs: performance.now() - t0 });
 }
 

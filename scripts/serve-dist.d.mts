@@ -1,0 +1,6 @@
+export function serveDist(options?: {
+  port?: number;
+  headers?: Record<string, string>;
+  compress?: boolean;
+  root?: string;
+}): Promise<{ url: string; close: () => Promise<void> }>;
