@@ -12,8 +12,9 @@ export default defineConfig({
     outDir: "../dist",
     emptyOutDir: true,
     target: "es2022",
-    // Never inline the solver's .py files as data: URLs; the worker fetches them as files.
-    assetsInlineLimit: (file) => (file.endsWith(".py") ? false : undefined),
+    // Never inline the solver's .py files as data: URLs (the worker fetches them as files), nor
+    // fonts: a data: font breaks a strict CSP (font-src 'self', see tests/e2e/csp.spec.ts).
+    assetsInlineLimit: (file) => (/\.(py|woff2?|ttf)$/.test(file) ? false : undefined),
   },
   worker: { format: "es" },
   // Pyodide is loaded from public/pyodide at run time, not pre-bundled.
