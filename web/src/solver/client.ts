@@ -49,6 +49,7 @@ export class SolverClient {
   private readonly fanChannel: FanChannel;
   private heartbeat: ReturnType<typeof setInterval> | null = null;
   private pingSentAt: number | null = null;
+  private readonly asked = new Map<number, (json: string) => void>();
 
   constructor(private readonly options: SolverClientOptions) {
     this.solveTimeoutMs = options.solveTimeoutMs ?? 5000;
@@ -68,6 +69,17 @@ export class SolverClient {
   fan(job: FanJob | null): void {
     if (job) this.fanChannel.request(job);
     else this.fanChannel.cancel();
+  }
+
+  /**
+   * Solve one scene outside the coalescing pipeline (tests and the benchmark: many scenes
+   * back to back without redrawing the page). Resolves with Python's JSON answer.
+   */
+  ask(scene: Scene): Promise<string> {
+    if (!this.ready || !this.worker) return Promise.reject(new Error("Python is not ready"));
+    const id = this.nextId++;
+    this.worker.postMessage({ type: "solve", id, scene });
+    return new Promise((resolve) => this.asked.set(id, resolve));
   }
 
   /** Test hook: end the worker the way a crash would, without telling the client. */
@@ -141,6 +153,12 @@ export class SolverClient {
         this.fail(message.message);
         break;
       case "answer": {
+        const asked = this.asked.get(message.id);
+        if (asked) {
+          this.asked.delete(message.id);
+          asked(message.json);
+          break;
+        }
         if (!this.inFlight || message.id !== this.inFlight.id) return;
         this.clearTimer();
         const { scene } = this.inFlight;
