@@ -3,4 +3,5 @@ export function serveDist(options?: {
   headers?: Record<string, string>;
   compress?: boolean;
   root?: string;
+  pages?: Record<string, string>;
 }): Promise<{ url: string; close: () => Promise<void> }>;

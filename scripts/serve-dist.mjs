@@ -9,13 +9,19 @@ import sirv from "sirv";
 const DIST = fileURLToPath(new URL("../dist", import.meta.url));
 
 /**
- * @param {{ port?: number, headers?: Record<string, string>, compress?: boolean, root?: string }} [options]
+ * @param {{ port?: number, headers?: Record<string, string>, compress?: boolean, root?: string,
+ *   pages?: Record<string, string> }} [options] `pages`: extra HTML pages by path (the benchmark's floor page)
  * @returns {Promise<{ url: string, close: () => Promise<void> }>}
  */
-export async function serveDist({ port = 0, headers = {}, compress = true, root = DIST } = {}) {
+export async function serveDist({ port = 0, headers = {}, compress = true, root = DIST, pages = {} } = {}) {
   const files = sirv(root, { dev: false, etag: true, brotli: compress, gzip: compress });
   const server = createServer((req, res) => {
     for (const [name, value] of Object.entries(headers)) res.setHeader(name, value);
+    const page = pages[req.url?.split("?")[0] ?? ""];
+    if (page !== undefined) {
+      res.setHeader("Content-Type", "text/html; charset=utf-8");
+      return res.end(page);
+    }
     files(req, res, () => {
       res.statusCode = 404;
       res.end("not found");

@@ -9,6 +9,7 @@ import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
 import { mountPanels } from "./panels";
+import { threeRaysPerSecond } from "./solver/js-baseline";
 
 applyPaletteToCss();
 const initial = parseHash(location.hash);
@@ -34,4 +35,4 @@ mountNotices(byId("notices"), store);
 syncHash(store);
 
 // Test and debugging hook: the store (read-only use), the view's projection, the solver client.
-Object.assign(window, { __raytri: { store, view, solver } });
+Object.assign(window, { __raytri: { store, view, solver, bench: { threeRaysPerSecond } } });

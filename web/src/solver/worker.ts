@@ -76,8 +76,23 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
     ) as string,
   ) as Record<string, string>;
   versions.pyodide = pyodide.version;
+  exposeMemory(pyodide);
   starting = false;
   post({ type: "ready", versions, startMs: performance.now() - t0 });
+}
+
+/**
+ * Benchmark hook (npm run bench, `leak`): the wasm heap's size and Python's live object blocks,
+ * read from outside with Playwright's worker.evaluate(). Reads only; holds no proxy.
+ */
+function exposeMemory(pyodide: PyodideAPI): void {
+  const blocks = pyodide.runPython("import sys\nsys.getallocatedblocks") as (() => number) & { destroy(): void };
+  Object.assign(self, {
+    __raytriMemory: () => ({
+      wasmBytes: (pyodide as unknown as { _module: { HEAPU8: Uint8Array } })._module.HEAPU8.byteLength,
+      pythonBlocks: blocks(),
+    }),
+  });
 }
 
 /** One ray fan: directions in as bytes, every array back in one transferred buffer. */

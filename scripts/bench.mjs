@@ -1,0 +1,245 @@
+#!/usr/bin/env node
+// npm run bench: start-up, drag latency, memory and throughput of the built app, measured in
+// headless Chromium against dist/ served by sirv with precompressed brotli/gzip files
+// (scripts/serve-dist.mjs). Prints a table, then as its last line one JSON object.
+// A script, not a test: the figures go to README and the closing note, not into assertions.
+//   node scripts/bench.mjs [--runs 5]
+import { execSync } from "node:child_process";
+import { existsSync, readdirSync, statSync } from "node:fs";
+import { cpus, loadavg, totalmem } from "node:os";
+import { join } from "node:path";
+import { chromium } from "playwright-core";
+import { args as chromiumArgs, executablePath } from "./chromium.mjs";
+import { serveDist } from "./serve-dist.mjs";
+
+const RUNS = Number(process.argv[process.argv.indexOf("--runs") + 1]) || 5;
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const percentile = (xs, p) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(p * xs.length))];
+
+/** Newest modification time under a folder (to rebuild only when a source changed). */
+function newest(dir) {
+  let t = 0;
+  for (const name of readdirSync(dir)) {
+    const path = join(dir, name);
+    const s = statSync(path);
+    t = Math.max(t, s.isDirectory() ? newest(path) : s.mtimeMs);
+  }
+  return t;
+}
+const built = existsSync("dist/index.html") && existsSync("dist/pyodide/pyodide.asm.wasm.br");
+if (!built || statSync("dist/index.html").mtimeMs < Math.max(newest("web"), newest("py/raytri"))) {
+  console.error("bench: building dist/ …");
+  execSync("npm run build", { stdio: ["ignore", "ignore", "inherit"] });
+}
+
+// The floor: the same Pyodide files and numpy, nothing else (main thread, no app code).
+const FLOOR_PAGE = `<!doctype html><meta charset="utf-8"><title>floor</title>
+<script type="module">
+import { loadPyodide } from "./pyodide/pyodide.mjs";
+const pyodide = await loadPyodide({ indexURL: new URL("./pyodide/", location.href).href, packages: ["numpy"] });
+pyodide.runPython("import numpy");
+window.__floorDone = performance.now();
+</script>`;
+
+const server = await serveDist({ pages: { "/__floor.html": FLOOR_PAGE } });
+const browser = await chromium.launch({ executablePath, args: chromiumArgs });
+const chromiumVersion = browser.version();
+const viewport = { width: 1280, height: 800 };
+
+/** ms from navigation start until `fn` is truthy in the page (polled every frame). */
+const until = (page, fn) =>
+  page.waitForFunction(fn, undefined, { polling: "raf", timeout: 120_000 }).then((h) => h.jsonValue());
+const ANSWERED = () => document.querySelector('[data-testid="verdict"][data-current="true"]') && performance.now();
+const DRAGGABLE = () => window.__raytri?.view?.screenPosition("v2") && performance.now();
+
+async function floorLoad() {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  await page.goto(`${server.url}__floor.html`);
+  const ms = await until(page, () => window.__floorDone);
+  await context.close();
+  return ms;
+}
+
+async function appLoads() {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  await page.goto(server.url);
+  const interactive = await until(page, DRAGGABLE);
+  const cold = await until(page, ANSWERED);
+  const startMs = await page.evaluate(() => window.__raytri.store.engine.value.startMs);
+  const second = await context.newPage();
+  await second.goto(server.url);
+  const warm = await until(second, ANSWERED);
+  await context.close();
+  return { cold, warm, interactive, startMs };
+}
+
+const floors = [];
+const loads = [];
+for (let i = 0; i < RUNS; i++) {
+  floors.push(await floorLoad());
+  loads.push(await appLoads());
+  console.error(
+    `bench: load ${i + 1}/${RUNS}: floor ${floors.at(-1).toFixed(0)} ms, app ${loads.at(-1).cold.toFixed(0)} ms`,
+  );
+}
+
+// Drag: 600 real pointer moves at 60 Hz; latency from each move to the first Python answer in
+// the DOM for that scene or a later one; dropped frames and long tasks meanwhile.
+const context = await browser.newContext({ viewport });
+const page = await context.newPage();
+await page.goto(server.url);
+await until(page, ANSWERED);
+await page.evaluate(() => {
+  const probe = { moves: [], answers: [], frames: [], longTasks: 0, recording: false };
+  window.__probe = probe;
+  const key = () => JSON.stringify(window.__raytri.store.scene.value);
+  window.addEventListener(
+    "pointermove",
+    () => probe.recording && probe.moves.push({ t: performance.now(), scene: key() }),
+  );
+  const verdict = document.querySelector('[data-testid="verdict"]');
+  new MutationObserver(() => {
+    if (probe.recording && verdict.dataset.current === "true")
+      probe.answers.push({ t: performance.now(), scene: verdict.dataset.scene });
+  }).observe(verdict, { attributes: true, attributeFilter: ["data-scene", "data-current"] });
+  new PerformanceObserver((list) => {
+    if (probe.recording) probe.longTasks += list.getEntries().filter((e) => e.duration > 50).length;
+  }).observe({ type: "longtask" });
+  const frame = (t) => {
+    if (probe.recording) probe.frames.push(t);
+    requestAnimationFrame(frame);
+  };
+  requestAnimationFrame(frame);
+});
+const start = await page.evaluate(() => window.__raytri.view.screenPosition("v2"));
+await page.mouse.move(start.x, start.y);
+await page.mouse.down();
+await page.evaluate(() => (window.__probe.recording = true));
+const t0 = Date.now();
+for (let i = 1; i <= 600; i++) {
+  const a = (i / 600) * 4 * Math.PI;
+  await page.mouse.move(start.x + 80 * Math.sin(a), start.y - 30 * (1 - Math.cos(a)));
+  const wait = t0 + (i * 1000) / 60 - Date.now();
+  if (wait > 0) await new Promise((r) => setTimeout(r, wait));
+}
+await page.waitForTimeout(500);
+const probe = await page.evaluate(() => {
+  window.__probe.recording = false;
+  return window.__probe;
+});
+await page.mouse.up();
+const latencies = [];
+for (const [i, move] of probe.moves.entries()) {
+  const later = new Set(probe.moves.slice(i).map((m) => m.scene));
+  const answer = probe.answers.find((a) => a.t >= move.t && later.has(a.scene));
+  if (answer) latencies.push(answer.t - move.t);
+}
+const FRAME = 1000 / 60;
+let framesDropped = 0;
+for (let i = 1; i < probe.frames.length; i++)
+  framesDropped += Math.max(0, Math.round((probe.frames[i] - probe.frames[i - 1]) / FRAME) - 1);
+
+// Leak: 10,000 solves through the worker; JS heap after GC, wasm heap and Python's live blocks.
+const cdp = await context.newCDPSession(page);
+const jsHeap = async () => {
+  await cdp.send("HeapProfiler.collectGarbage");
+  return (await cdp.send("Runtime.getHeapUsage")).usedSize;
+};
+const worker = page.workers().find((w) => w.url().includes("worker"));
+const pyMemory = () => worker.evaluate(() => self.__raytriMemory());
+const solveMany = (n) =>
+  page.evaluate(async (n) => {
+    for (let i = 0; i < n; i++) {
+      const z = 1 + (i % 97) / 50;
+      await window.__raytri.solver.ask({
+        v1: [0, 0, 0],
+        v2: [2, 0, 0],
+        v3: [0, 2, 0],
+        P: [0.5, 0.5, z],
+        r: [0.1, (i % 13) / 20, -1],
+      });
+    }
+  }, n);
+await solveMany(500); // warm-up
+const before = { js: await jsHeap(), ...(await pyMemory()) };
+await solveMany(10_000);
+const after = { js: await jsHeap(), ...(await pyMemory()) };
+const leak = {
+  solves: 10_000,
+  js_heap_bytes: after.js - before.js,
+  wasm_heap_bytes: after.wasmBytes - before.wasmBytes,
+  python_blocks: after.pythonBlocks - before.pythonBlocks,
+};
+
+// Throughput: the 100,000-ray fan (numpy in the worker) vs three.js Ray.intersectTriangle.
+await page.goto(`${server.url}#mode=fan&rays=100000`);
+await page.reload();
+const batchMs = [];
+for (let i = 0; i < 3; i++) {
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid="fan"][data-current="true"][data-count="100000"]'),
+    undefined,
+    { timeout: 120_000 },
+  );
+  batchMs.push(await page.evaluate(() => window.__raytri.store.fan.value.ms));
+  await page.evaluate((i) => {
+    const store = window.__raytri.store;
+    store.scene.value = { ...store.scene.value, P: [0.5 + 0.01 * (i + 1), 0.5, 1.5] };
+  }, i);
+}
+const js = [];
+for (let i = 0; i < 3; i++)
+  js.push(
+    await page.evaluate(
+      () => window.__raytri.bench.threeRaysPerSecond(window.__raytri.store.scene.value, 100_000).raysPerSecond,
+    ),
+  );
+
+await browser.close();
+await server.close();
+
+const cold = median(loads.map((l) => l.cold));
+const floor = median(floors);
+const figures = {
+  floor_ms: Math.round(floor),
+  cold_ms: Math.round(cold),
+  cold_ratio: Number((cold / floor).toFixed(3)),
+  warm_ms: Math.round(median(loads.map((l) => l.warm))),
+  interactive_ms: Math.round(median(loads.map((l) => l.interactive))),
+  drag_p50_ms: Number(percentile(latencies, 0.5).toFixed(1)),
+  drag_p95_ms: Number(percentile(latencies, 0.95).toFixed(1)),
+  frames_dropped: framesDropped,
+  long_tasks: probe.longTasks,
+  leak,
+  batch_rays_per_s: Math.round(100_000 / (median(batchMs) / 1000)),
+  js_rays_per_s: Math.round(median(js)),
+};
+
+const machine = `${cpus().length} × ${cpus()[0]?.model.trim()}, ${(totalmem() / 2 ** 30).toFixed(0)} GB, load average ${loadavg()[0].toFixed(1)}; headless Chromium ${chromiumVersion}`;
+const rows = [
+  ["floor_ms", figures.floor_ms, "bare page: Pyodide + numpy + import numpy (median of " + RUNS + " cold loads)"],
+  ["cold_ms", figures.cold_ms, "the app: navigation → first Python answer on screen (median)"],
+  ["cold_ratio", figures.cold_ratio, "cold_ms / floor_ms"],
+  ["warm_ms", figures.warm_ms, "second load in the same context (HTTP cache)"],
+  ["interactive_ms", figures.interactive_ms, "navigation → a handle can be dragged"],
+  ["drag_p50_ms", figures.drag_p50_ms, `pointer move → Python's value in the DOM (${latencies.length} of 600 moves)`],
+  ["drag_p95_ms", figures.drag_p95_ms, ""],
+  ["frames_dropped", figures.frames_dropped, `during the drag (${probe.frames.length} frames)`],
+  ["long_tasks", figures.long_tasks, "main-thread tasks > 50 ms during the drag"],
+  ["leak.js_heap_bytes", leak.js_heap_bytes, "JS heap growth over 10,000 solves (after GC)"],
+  ["leak.wasm_heap_bytes", leak.wasm_heap_bytes, "Pyodide wasm memory growth"],
+  ["leak.python_blocks", leak.python_blocks, "Python's allocated blocks growth"],
+  [
+    "batch_rays_per_s",
+    figures.batch_rays_per_s,
+    `numpy intersect_many, 100,000 rays in the worker (${median(batchMs).toFixed(0)} ms)`,
+  ],
+  ["js_rays_per_s", figures.js_rays_per_s, "three.js Ray.intersectTriangle loop, same rays, main thread"],
+];
+console.log(`\nRay–Triangle Lab benchmark — ${machine}\n`);
+console.log("| figure | value | what |\n|---|---:|---|");
+for (const [name, value, what] of rows) console.log(`| ${name} | ${value} | ${what} |`);
+console.log("");
+console.log(JSON.stringify(figures));
