@@ -4,12 +4,9 @@ import { createStore } from "./state/store";
 import { parseHash } from "./state/hash";
 import { applyPaletteToCss } from "./state/palette";
 import { connectSolver } from "./solver";
-import { mountView } from "./view";
 import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
-import { mountPanels } from "./panels";
-import { threeRaysPerSecond } from "./solver/js-baseline";
 
 applyPaletteToCss();
 const initial = parseHash(location.hash);
@@ -17,9 +14,15 @@ const store = createStore(initial.scene, initial.settings);
 store.notices.value = initial.problems;
 const byId = (id: string) => document.getElementById(id)!;
 
-// The view first: the scene is draggable while Python is still loading.
-const view = mountView(byId("stage"), store);
+// Python first: the worker starts before three.js and KaTeX (separate chunks) are even
+// downloaded, so the runtime loads while the rest of the page is parsed.
 const solver = connectSolver(store);
+const viewChunk = import("./view");
+const panelsChunk = import("./panels");
+// Then the view: the scene is draggable while Python is still loading.
+const { mountView } = await viewChunk;
+const view = mountView(byId("stage"), store);
+const { mountPanels } = await panelsChunk;
 mountPanels(
   store,
   {
@@ -35,4 +38,5 @@ mountNotices(byId("notices"), store);
 syncHash(store);
 
 // Test and debugging hook: the store (read-only use), the view's projection, the solver client.
+const { threeRaysPerSecond } = await import("./solver/js-baseline");
 Object.assign(window, { __raytri: { store, view, solver, bench: { threeRaysPerSecond } } });
