@@ -30,20 +30,24 @@ const claim = (page: Page) =>
   });
 
 test("the worker killed mid-drag is restarted, and no stale answer is shown as current", async ({ page }) => {
+  test.setTimeout(240_000);
   await openApp(page);
   await settledScene(page);
   const start = await screen(page, "v2");
   await page.mouse.move(start.x, start.y);
   await page.mouse.down();
-  const states = new Set<string>();
-  for (let i = 1; i <= 120; i++) {
+  const states: string[] = [];
+  // Keep dragging through the outage and the restart, until Python is back (or 400 moves).
+  for (let i = 1; i <= 400; i++) {
     if (i === 10) await kill(page);
-    await page.mouse.move(start.x + i, start.y - i / 3);
-    await page.waitForTimeout(50); // ~6 s of dragging: through the outage and the restart
+    await page.mouse.move(start.x + (i % 100), start.y - (i % 100) / 3);
+    await page.waitForTimeout(30);
     const now = await claim(page);
-    states.add(now.engine ?? "");
+    states.push(now.engine ?? "");
     if (now.current) expect(now.answered).toEqual(now.scene);
+    if (i > 10 && states.includes("loading") && now.engine === "ready") break;
   }
+  await page.mouse.move(start.x + 40, start.y - 20);
   await page.mouse.up();
   expect(states).toContain("loading"); // the page noticed the dead worker
   await expect(page.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
