@@ -3,18 +3,14 @@ import "./style.css";
 import { createStore } from "./state/store";
 import { parseHash } from "./state/hash";
 import { connectSolver } from "./solver";
-import { mountView } from "./view";
 import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
-import { mountPanels } from "./panels";
-import { mountLesson } from "./lesson";
 import { mergeQueryIntoHash } from "./embed/params";
 import { connectBridge } from "./embed/bridge";
 import { mountPanelChoice } from "./embed/panels";
 import { mountTheme } from "./theme";
 import { registerPresenterKeys } from "./present/presenter";
-import { mountToolbar } from "./share/toolbar";
 import { registerOffline } from "./offline/register";
 import { keepScrollersFocusable } from "./a11y/scrollers";
 
@@ -28,9 +24,30 @@ const byId = (id: string) => document.getElementById(id)!;
 const theme = mountTheme(store);
 mountPanelChoice(store);
 
-// The view first: the scene is draggable while Python is still loading.
-const view = mountView(byId("stage"), store, { look: theme.look });
+// Python first: the worker starts before three.js and KaTeX (separate chunks) are even
+// downloaded, so the runtime loads while the rest of the page is parsed.
 const solver = connectSolver(store);
+const viewChunk = import("./view");
+const panelsChunk = import("./panels");
+const lessonChunk = import("./lesson");
+const toolbarChunk = import("./share/toolbar");
+mountCoordinates(byId("handles-panel"), store);
+mountNotices(byId("notices"), store);
+syncHash(store);
+registerPresenterKeys(store);
+const embed = connectBridge(store);
+registerOffline(byId("update"));
+keepScrollersFocusable(store);
+
+// Then the view: the scene is draggable while Python is still loading.
+const { mountView } = await viewChunk;
+const view = mountView(byId("stage"), store, { look: theme.look });
+// Test and debugging hook: the store (read-only use), the view's projection, the solver client,
+// the embedding bridge's message counts; the Python tab's files and a benchmark baseline follow.
+const hook: Record<string, unknown> = { store, view, solver, embed };
+Object.assign(window, { __raytri: hook });
+
+const { mountPanels } = await panelsChunk;
 mountPanels(
   store,
   {
@@ -41,8 +58,7 @@ mountPanels(
   },
   { onRetry: () => solver.restart() },
 );
-mountCoordinates(byId("handles-panel"), store);
-mountNotices(byId("notices"), store);
+const { mountLesson } = await lessonChunk;
 const lesson = mountLesson(store, view, solver, {
   tabs: byId("lesson-tabs"),
   walkthrough: byId("walkthrough-panel"),
@@ -54,13 +70,7 @@ const lesson = mountLesson(store, view, solver, {
   modeSwitch: byId("mode-switch"),
   stage: byId("stage"),
 });
-syncHash(store);
+hook.python = lesson.python;
+const { mountToolbar } = await toolbarChunk;
 mountToolbar(byId("toolbar"), store, view);
-registerPresenterKeys(store);
-const embed = connectBridge(store);
-registerOffline(byId("update"));
-keepScrollersFocusable(store);
-
-// Test and debugging hook: the store (read-only use), the view's projection, the solver client,
-// the Python tab's files, the embedding bridge's message counts.
-Object.assign(window, { __raytri: { store, view, solver, python: lesson.python, embed } });
+void import("./solver/js-baseline").then(({ threeRaysPerSecond }) => (hook.bench = { threeRaysPerSecond }));

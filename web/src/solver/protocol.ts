@@ -14,7 +14,28 @@ export type ToWorker =
   | { type: "init"; indexURL: string; sources: SolverSource[] }
   | { type: "solve"; id: number; scene: Scene }
   /** Edited solver files ({"intersect.py": text, …}); tried on `scene` before they are kept. */
-  | { type: "load"; id: number; files: Record<string, string>; scene: Scene };
+  | { type: "load"; id: number; files: Record<string, string>; scene: Scene }
+  | FanRequest
+  | { type: "ping"; id: number };
+
+/** A ray fan (mode=fan): N directions as 3N float64, transferred (not copied) to the worker. */
+export interface FanRequest {
+  type: "fan";
+  id: number;
+  scene: Scene;
+  directions: Float64Array;
+}
+
+/** The fan's arrays as one buffer in raytri.fan.layout's order, transferred back. */
+export interface FanAnswer {
+  type: "fan-answer";
+  id: number;
+  /** null when Python refused the request (error says why). */
+  buffer: ArrayBuffer | null;
+  error?: string;
+  count: number;
+  ms: number;
+}
 
 export type FromWorker =
   | { type: "progress"; stage: string; progress: number }
@@ -22,11 +43,13 @@ export type FromWorker =
   | { type: "answer"; id: number; json: string; ms: number }
   | { type: "failed"; message: string }
   /** The edited files are in use (ok), or were refused with Python's traceback (the last good kept). */
-  | { type: "loaded"; id: number; ok: boolean; traceback: string };
+  | { type: "loaded"; id: number; ok: boolean; traceback: string }
+  | FanAnswer
+  | { type: "pong"; id: number };
 
 /** The minimal Worker surface the client uses, so tests can pass a fake. */
 export interface WorkerLike {
-  postMessage(message: ToWorker): void;
+  postMessage(message: ToWorker, transfer?: Transferable[]): void;
   terminate(): void;
   onmessage: ((event: MessageEvent<FromWorker>) => void) | null;
   onerror: ((event: ErrorEvent | Event) => void) | null;

@@ -19,6 +19,8 @@ import { DistanceView } from "./distance";
 import { TriangleView } from "./triangle";
 import { applyLook, type ViewLook } from "./theme";
 import type { ReadonlySignal } from "@preact/signals-core";
+import { FanView } from "./fan";
+import { mountFanLegend } from "./fan-legend";
 
 export interface ViewHandle {
   /** A handle's centre in viewport CSS pixels (clientX/clientY space), null if behind the camera. */
@@ -55,6 +57,8 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
   const handles = new HandlesView();
   const guide = new DragGuide();
   const distance = new DistanceView();
+  const fan = new FanView();
+  stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
   stage.scene.add(distance.group);
   const answerShown = signal(true);
@@ -90,6 +94,11 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
       if (distanceMode || !answerShown.value) crossing.group.visible = false;
       stage.requestRender();
     }),
+    effect(() => {
+      fan.update(store.fan.value, store.scene.value);
+      stage.requestRender();
+    }),
+    mountFanLegend(stage.root, store),
     effect(() => {
       const active = store.dragging.value ?? hovered.value;
       handles.highlight(active);
@@ -150,6 +159,7 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
       for (const dispose of disposers) dispose();
       removeLayout();
       removeHint();
+      fan.dispose();
       stage.dispose();
     },
   };
