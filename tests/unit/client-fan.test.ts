@@ -130,6 +130,28 @@ describe("SolverClient heartbeat", () => {
     expect((t.engine.at(-1) as { stage: string }).stage).toMatch(/stopped answering/);
   });
 
+  it("leaves a busy worker to the busy request's own watchdog (an edited solver that runs long)", () => {
+    const t = setup(100);
+    t.ready();
+    vi.advanceTimersByTime(100); // a ping goes out…
+    void t.client.loadSolver({ "intersect.py": "while True: pass" }, at(1)); // …then a long load
+    vi.advanceTimersByTime(900); // far past 3 missed beats, but under the 1 s solve timeout
+    expect(t.workers).toHaveLength(1);
+    vi.advanceTimersByTime(200); // the load's watchdog, not the heartbeat, stops it
+    expect(t.workers).toHaveLength(2);
+    expect((t.engine.at(-1) as { stage: string }).stage).not.toMatch(/stopped answering/);
+  });
+
+  it("counts any message as a sign of life", () => {
+    const t = setup(100);
+    t.ready();
+    vi.advanceTimersByTime(100);
+    t.client.fan({ scene: at(1), count: 3 });
+    t.worker().answerFan();
+    vi.advanceTimersByTime(250);
+    expect(t.workers).toHaveLength(1);
+  });
+
   it("is off by default", () => {
     const t = setup(0);
     t.ready();

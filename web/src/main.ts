@@ -14,6 +14,9 @@ import { registerPresenterKeys } from "./present/presenter";
 import { registerOffline } from "./offline/register";
 import { keepScrollersFocusable } from "./a11y/scrollers";
 
+// For public/startup-check.js: the module runs (it warns when a sandbox refuses it).
+document.documentElement.setAttribute("data-app-started", "");
+
 // ?embed=1 (and any other setting) in the query counts as if it were in the hash.
 const merged = mergeQueryIntoHash(location.search, location.hash);
 if (merged !== location.hash) history.replaceState(history.state, "", merged);

@@ -207,6 +207,7 @@ export class SolverClient {
 
   private receive(worker: WorkerLike, message: FromWorker): void {
     if (worker !== this.worker) return; // a message from a worker already replaced
+    this.pingSentAt = null; // any message shows the worker is alive
     switch (message.type) {
       case "progress":
         this.options.onEngine({ state: "loading", stage: message.stage, progress: message.progress });
@@ -290,7 +291,8 @@ export class SolverClient {
     if (!every) return;
     this.pingSentAt = null;
     this.heartbeat = setInterval(() => {
-      if (!this.ready || !this.worker || this.inFlight || this.fanChannel.busy) return;
+      // Busy is not dead: a running solve, edited-solver load or fan has its own watchdog.
+      if (!this.ready || !this.worker || this.inFlight || this.loadSent || this.fanChannel.busy) return;
       if (this.pingSentAt === null) {
         this.pingSentAt = Date.now();
         this.worker.postMessage({ type: "ping", id: this.pingSentAt });
