@@ -38,7 +38,8 @@ export async function settledScene(page: Page): Promise<Scene> {
   const verdict = page.getByTestId("verdict");
   await expect(verdict).toHaveAttribute("data-current", "true");
   const scene = await currentScene(page);
-  expect(JSON.parse((await verdict.getAttribute("data-scene")) ?? "null")).toEqual(scene);
+  // Compared as JSON, the hook's own form (it writes −0 as 0).
+  expect(await verdict.getAttribute("data-scene")).toBe(JSON.stringify(scene));
   return scene;
 }
 

@@ -83,6 +83,15 @@ describe("exercise", () => {
     expect(seen).not.toContain("distance-face"); // the exercise asks about rays only
   });
 
+  it("never puts −0 in a scene (the link and the test hooks write it as 0)", () => {
+    let i = 7;
+    const rng = () => ((i = (i * 9301 + 49297) % 233280), i / 233280);
+    for (let k = 0; k < 2000; k++) {
+      const s = pickScene(rng);
+      for (const v of Object.values(s)) for (const x of v) expect(Object.is(x, -0)).toBe(false);
+    }
+  });
+
   it("expects hit only for a crossing inside and in front of P", () => {
     expect(expectedGuess({ status: "inside", behind: false })).toBe("hit");
     expect(expectedGuess({ status: "inside", behind: true })).toBe("miss");

@@ -11,7 +11,8 @@ export type Guess = "hit" | "miss" | "none";
 export function pickScene(random: () => number = Math.random): Scene {
   const fixed = CASES.filter((c) => c.mode === "ray");
   if (random() < 0.5) return fixed[Math.floor(random() * fixed.length)]!.scene;
-  const r1 = (lo: number, hi: number) => Math.round((lo + (hi - lo) * random()) * 10) / 10;
+  // "+ 0" folds −0 (Math.round(-0.04) is −0) into 0, as a link would write it.
+  const r1 = (lo: number, hi: number) => Math.round((lo + (hi - lo) * random()) * 10) / 10 + 0;
   const P: Vec3 = [r1(-0.5, 2), r1(-0.5, 2), r1(0.5, 2.5)];
   const r: Vec3 = [r1(-0.6, 0.6), r1(-0.6, 0.6), -1];
   return { v1: [0, 0, 0], v2: [2, 0, 0], v3: [0, 2, 0], P, r };
