@@ -13,20 +13,11 @@
 // products round differently in the last bits.
 import { spawnSync } from "node:child_process";
 import { expect, test } from "@playwright/test";
-import { openApp, pageErrors, type Scene, type Vec3 } from "./app";
+import { openApp, pageErrors, prng, type Scene, type Vec3 } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
 const EPS = 2 ** -52;
-
-function prng(seed: number): () => number {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 export function randomScenes(count: number, seed = 5): Scene[] {
   const rand = prng(seed);

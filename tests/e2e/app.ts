@@ -83,3 +83,13 @@ export async function expectPythonMatches(page: Page): Promise<void> {
   expectClose(got.u, expected.u);
   expectClose(got.v, expected.v);
 }
+
+/** mulberry32: a tiny seeded PRNG, so every run tries the same inputs. */
+export function prng(seed: number): () => number {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}

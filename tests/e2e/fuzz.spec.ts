@@ -1,19 +1,9 @@
 // 300 malformed hashes, generated from a fixed seed: the page never blanks, never raises an
 // uncaught error, and no string from the hash ever becomes markup.
 import { expect, test, type Page } from "@playwright/test";
-import { openApp, pageErrors } from "./app";
+import { openApp, pageErrors, prng } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
-
-/** mulberry32: a tiny seeded PRNG, so every run tries the same 300 hashes. */
-function prng(seed: number): () => number {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const INJECT = [
   "<img src=x onerror=window.__pwned=1>",

@@ -1,39 +1,18 @@
 // The client's ray-fan channel and its idle heartbeat (see client.test.ts for single solves).
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { SolverClient } from "../../web/src/solver/client";
-import type { FromWorker, ToWorker, WorkerLike } from "../../web/src/solver/protocol";
+import type { ToWorker } from "../../web/src/solver/protocol";
+import { FakeWorker as BaseWorker, at } from "./fake-worker";
 import type { EngineState } from "../../web/src/state/result";
 import type { FanResult } from "../../web/src/state/fan";
-import { DEFAULT_SCENE, moveHandle, type Scene } from "../../web/src/state/scene";
 
-class FakeWorker implements WorkerLike {
-  sent: ToWorker[] = [];
-  transfers: Transferable[][] = [];
-  onmessage: ((event: MessageEvent<FromWorker>) => void) | null = null;
-  onerror: ((event: ErrorEvent | Event) => void) | null = null;
-  onmessageerror: ((event: MessageEvent) => void) | null = null;
-  terminated = false;
-  postMessage(message: ToWorker, transfer: Transferable[] = []): void {
-    this.sent.push(message);
-    this.transfers.push(transfer);
-  }
-  terminate(): void {
-    this.terminated = true;
-  }
-  emit(message: FromWorker): void {
-    this.onmessage?.({ data: message } as MessageEvent<FromWorker>);
-  }
-  of<T extends ToWorker["type"]>(type: T) {
-    return this.sent.filter((m): m is Extract<ToWorker, { type: T }> => m.type === type);
-  }
+class FakeWorker extends BaseWorker {
   answerFan(): void {
     const last = this.of("fan").at(-1)!;
     const count = last.directions.length / 3;
     this.emit({ type: "fan-answer", id: last.id, buffer: new ArrayBuffer(38 * count), count, ms: 1 });
   }
 }
-
-const at = (x: number): Scene => moveHandle(DEFAULT_SCENE, "P", [x, 0, 1]);
 
 function setup(heartbeatMs = 0) {
   const workers: FakeWorker[] = [];

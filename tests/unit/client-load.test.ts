@@ -2,27 +2,7 @@
 // a time, a refused edit keeps the last good result, and a hang is stopped by the watchdog.
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { SolverClient, type LoadOutcome } from "../../web/src/solver/client";
-import type { FromWorker, ToWorker, WorkerLike } from "../../web/src/solver/protocol";
-import { DEFAULT_SCENE, moveHandle, type Scene } from "../../web/src/state/scene";
-
-class FakeWorker implements WorkerLike {
-  sent: ToWorker[] = [];
-  onmessage: ((event: MessageEvent<FromWorker>) => void) | null = null;
-  onerror: ((event: ErrorEvent | Event) => void) | null = null;
-  onmessageerror: ((event: MessageEvent) => void) | null = null;
-  postMessage(message: ToWorker): void {
-    this.sent.push(message);
-  }
-  terminate(): void {}
-  emit(message: FromWorker): void {
-    this.onmessage?.({ data: message } as MessageEvent<FromWorker>);
-  }
-  last<T extends ToWorker["type"]>(type: T): Extract<ToWorker, { type: T }> {
-    return this.sent.filter((m) => m.type === type).at(-1) as Extract<ToWorker, { type: T }>;
-  }
-}
-
-const at = (x: number): Scene => moveHandle(DEFAULT_SCENE, "P", [x, 0, 1]);
+import { FakeWorker, at } from "./fake-worker";
 
 function setup() {
   const workers: FakeWorker[] = [];

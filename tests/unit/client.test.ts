@@ -1,35 +1,18 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { SolverClient } from "../../web/src/solver/client";
-import type { FromWorker, ToWorker, WorkerLike } from "../../web/src/solver/protocol";
+import { FakeWorker as BaseWorker, at } from "./fake-worker";
 import type { EngineState, Result } from "../../web/src/state/result";
-import { DEFAULT_SCENE, moveHandle, type Scene } from "../../web/src/state/scene";
+import { DEFAULT_SCENE } from "../../web/src/state/scene";
 
-/** A stand-in worker: records what it was sent; the test answers by hand. */
-class FakeWorker implements WorkerLike {
-  sent: ToWorker[] = [];
-  terminated = false;
-  onmessage: ((event: MessageEvent<FromWorker>) => void) | null = null;
-  onerror: ((event: ErrorEvent | Event) => void) | null = null;
-  onmessageerror: ((event: MessageEvent) => void) | null = null;
-  postMessage(message: ToWorker): void {
-    this.sent.push(message);
-  }
-  terminate(): void {
-    this.terminated = true;
-  }
-  emit(message: FromWorker): void {
-    this.onmessage?.({ data: message } as MessageEvent<FromWorker>);
-  }
+class FakeWorker extends BaseWorker {
   solves() {
-    return this.sent.filter((m): m is Extract<ToWorker, { type: "solve" }> => m.type === "solve");
+    return this.of("solve");
   }
   answerLast(json = '{"ok": true}'): void {
     const last = this.solves().at(-1)!;
     this.emit({ type: "answer", id: last.id, json, ms: 0.1 });
   }
 }
-
-const at = (x: number): Scene => moveHandle(DEFAULT_SCENE, "P", [x, 0, 1]);
 
 function setup() {
   const workers: FakeWorker[] = [];
