@@ -54,3 +54,14 @@ test("with no choice the page follows prefers-color-scheme", async ({ page }) =>
   await page.emulateMedia({ colorScheme: "light" });
   await expect(page.locator("html")).toHaveAttribute("data-theme", "light");
 });
+
+test("the walkthrough's coloured symbols follow the theme too (P stays readable in dark)", async ({ page }) => {
+  await openApp(page, "#theme=dark&step=9");
+  const symbolColour = (name: string) =>
+    page
+      .locator("#walkthrough-panel .wt-symbol")
+      .filter({ hasText: new RegExp(`^${name}$`) })
+      .first()
+      .evaluate((el) => getComputedStyle(el).color);
+  expect(await symbolColour("P")).toBe(rgb("#f1f5f9")); // the dark theme's P, not the light one's
+});

@@ -4,7 +4,7 @@
 import { effect } from "@preact/signals-core";
 import { addShortcut } from "../inputs/shortcuts";
 import { h, mathSegments, setText } from "../panels/dom";
-import { COLORS, type ColorName } from "../state/palette";
+import type { ColorName } from "../state/palette";
 import { TexBlock } from "../panels/katex-block";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
@@ -19,7 +19,7 @@ function colouredText(text: string): (Node | string)[] {
     if ("text" in s) return s.text;
     const name = SYMBOL_COLOR[s.symbol + (s.sub ?? "")];
     const el = h("span", { class: "wt-symbol" }, h("i", {}, s.symbol), ...(s.sub ? [h("sub", {}, s.sub)] : []));
-    if (name) el.style.color = COLORS[name];
+    if (name) el.style.color = `var(--c-${name})`; // the CSS variable follows the theme
     return el;
   });
 }
