@@ -63,9 +63,15 @@ test("Save image downloads a PNG of the view with the numbers under it", async (
   expect(png.subarray(1, 4).toString()).toBe("PNG");
   const width = png.readUInt32BE(16);
   const height = png.readUInt32BE(20);
+  // At the view's drawing-buffer resolution (twice the CSS size on a software renderer).
+  const buffer = await page
+    .getByTestId("view")
+    .locator("canvas")
+    .evaluate((c: HTMLCanvasElement) => c.width);
   const view = await page.getByTestId("view").boundingBox();
-  expect(width).toBe(Math.round(view!.width));
-  expect(height).toBeGreaterThan(Math.round(view!.height)); // the caption strip below the picture
+  expect(width).toBe(buffer);
+  expect(width).toBeGreaterThanOrEqual(Math.round(view!.width));
+  expect(height).toBeGreaterThan((width / view!.width) * view!.height); // the caption strip below the picture
   // The picture is not blank: decode it in the page and count the distinct colours.
   const colours = await page.evaluate(async (b64) => {
     const img = new Image();

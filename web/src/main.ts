@@ -13,6 +13,7 @@ import { mountTheme } from "./theme";
 import { registerPresenterKeys } from "./present/presenter";
 import { registerOffline } from "./offline/register";
 import { keepScrollersFocusable } from "./a11y/scrollers";
+import { trackLate } from "./state/late";
 
 // For public/startup-check.js: the module runs (it warns when a sandbox refuses it).
 document.documentElement.setAttribute("data-app-started", "");
@@ -23,6 +24,7 @@ if (merged !== location.hash) history.replaceState(history.state, "", merged);
 const initial = parseHash(location.hash);
 const store = createStore(initial.scene, initial.settings);
 store.notices.value = initial.problems;
+trackLate(store);
 const byId = (id: string) => document.getElementById(id)!;
 const theme = mountTheme(store);
 mountPanelChoice(store);
@@ -46,11 +48,13 @@ keepScrollersFocusable(store);
 const { mountView } = await viewChunk;
 const view = mountView(byId("stage"), store, { look: theme.look });
 // Test and debugging hook: the store (read-only use), the view's projection, the solver client,
-// the embedding bridge's message counts; the Python tab's files and a benchmark baseline follow.
+// the embedding bridge's message counts; KaTeX's work counts, the Python tab's files and a
+// benchmark baseline follow.
 const hook: Record<string, unknown> = { store, view, solver, embed };
 Object.assign(window, { __raytri: hook });
 
-const { mountPanels } = await panelsChunk;
+const { mountPanels, texStats } = await panelsChunk;
+hook.tex = texStats;
 mountPanels(
   store,
   {

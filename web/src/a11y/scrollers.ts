@@ -19,15 +19,22 @@ function update(root: ParentNode): void {
   }
 }
 
+// Measuring forces a layout, so it waits until the page has been quiet for QUIET_MS and never
+// runs mid-drag (a drag changes the equations every frame; letting go measures them once).
+const QUIET_MS = 200;
+
 export function keepScrollersFocusable(store: Store, root: ParentNode = document): () => void {
-  let frame = 0;
+  let timer: ReturnType<typeof setTimeout> | undefined;
   const schedule = () => {
-    cancelAnimationFrame(frame);
-    frame = requestAnimationFrame(() => update(root));
+    clearTimeout(timer);
+    timer = setTimeout(() => {
+      if (store.dragging.peek() === null) update(root);
+    }, QUIET_MS);
   };
   const stop = effect(() => {
     void store.result.value;
     void store.settings.value;
+    void store.dragging.value;
     schedule();
   });
   window.addEventListener("resize", schedule);
@@ -37,7 +44,7 @@ export function keepScrollersFocusable(store: Store, root: ParentNode = document
   return () => {
     document.fonts?.removeEventListener("loadingdone", schedule);
     stop();
-    cancelAnimationFrame(frame);
+    clearTimeout(timer);
     window.removeEventListener("resize", schedule);
   };
 }

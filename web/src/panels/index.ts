@@ -8,6 +8,8 @@ import { mountEquation } from "./equation";
 import { mountSolution } from "./solution";
 import { mountStale } from "./stale";
 
+export { texStats } from "./katex-block";
+
 export interface PanelElements {
   engine: HTMLElement;
   verdict: HTMLElement;

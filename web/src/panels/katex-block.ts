@@ -1,15 +1,19 @@
 // One displayed equation: renders its TeX with KaTeX (HTML for the eye, MathML for screen
-// readers) and skips the work when the TeX did not change, which is most updates in a drag.
+// readers). Most updates in a drag change only numbers: then KaTeX's new markup has the same
+// tags as the old, and only the changed text nodes are rewritten (no new elements to style
+// and lay out). Anything else replaces the markup.
 import katex from "katex";
+import { textDiff } from "./markup-diff";
 
 const OPTIONS = { throwOnError: false, displayMode: true, output: "htmlAndMathml" } as const;
 
-/** How much KaTeX work the panels did (read by the dev harness to keep updates cheap). */
-export const texStats = { renders: 0, skipped: 0, ms: 0 };
+/** How much KaTeX work the panels did (window.__raytri.tex; npm run bench reports it). */
+export const texStats = { renders: 0, patched: 0, skipped: 0, ms: 0 };
 
 export class TexBlock {
   readonly el: HTMLDivElement;
   private last: string | null = null;
+  private markup = "";
 
   constructor(className = "") {
     this.el = document.createElement("div");
@@ -25,13 +29,31 @@ export class TexBlock {
     this.last = tex;
     this.el.hidden = tex === null;
     if (tex === null) {
+      this.markup = "";
       this.el.replaceChildren();
       return true;
     }
     const t0 = performance.now();
-    this.el.innerHTML = katex.renderToString(tex, OPTIONS); // our own TeX, never user text
+    const markup = katex.renderToString(tex, OPTIONS); // our own TeX, never user text
+    if (this.patch(markup)) texStats.patched++;
+    else {
+      this.el.innerHTML = markup;
+      texStats.renders++;
+    }
+    this.markup = markup;
     texStats.ms += performance.now() - t0;
-    texStats.renders++;
+    return true;
+  }
+
+  /** Rewrites only the text that changed, if the tags are the same; false if they are not. */
+  private patch(markup: string): boolean {
+    const changes = textDiff(this.markup, markup);
+    if (changes === null) return false;
+    const walker = document.createTreeWalker(this.el, NodeFilter.SHOW_TEXT);
+    const nodes: Text[] = [];
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) nodes.push(node as Text);
+    if (nodes.length !== changes.count) return false; // the DOM is not what the markup says
+    for (const [index, text] of changes.texts) nodes[index]!.data = text;
     return true;
   }
 }

@@ -7,6 +7,7 @@ import type { Vec3 } from "../state/scene";
 import { TexBlock } from "./katex-block";
 import { texPointAlphaFormula, texPointUVFormula, texPointValue } from "./tex";
 import { insideChecks } from "./checks";
+import { createGate } from "./gate";
 import { hookJson, hookNumber, setValue } from "./hooks";
 import { showNumber } from "./text";
 import { h, mathText, setText } from "./dom";
@@ -55,6 +56,16 @@ export function mountSolution(store: Store, root: HTMLElement): () => void {
     pointsBlock,
   );
 
+  // The two points in TeX are the costly part: during a drag they follow at the gate's pace.
+  const gate = createGate(store, () => {
+    const result = store.result.peek();
+    const x = result?.ok ? result.intersect : null;
+    if (!x) return;
+    pAlpha.set(texPointValue(x.point));
+    pUV.set(texPointValue(x.point_uv));
+    setText(agree, pointsAgree(x.point, x.point_uv));
+  });
+
   let lastChecks = "";
   let lastNote: string | null = null;
   const stop = effect(() => {
@@ -99,14 +110,11 @@ export function mountSolution(store: Store, root: HTMLElement): () => void {
     setValue(pointEl, hookJson(x?.point));
     setValue(pointUVEl, hookJson(x?.point_uv));
     pointsBlock.hidden = !x || (x.point === null && x.point_uv === null);
-    if (x) {
-      pAlpha.set(texPointValue(x.point));
-      pUV.set(texPointValue(x.point_uv));
-      setText(agree, pointsAgree(x.point, x.point_uv));
-    }
+    gate.request();
   });
   return () => {
     stop();
+    gate.dispose();
     root.replaceChildren();
   };
 }

@@ -1,5 +1,6 @@
-// Is the shown answer Python's answer to the scene on screen? While the scene has moved on
-// (a drag, a typed number), the panels keep the last answer but mark it "updating".
+// Is the shown answer Python's answer to the scene on screen? The verdict's data-current says so
+// at once (the test hook); the panels keep the last answer and mark it "updating" once it is
+// late (store.late), so a drag that Python keeps up with never flickers.
 import { effect, type ReadonlySignal } from "@preact/signals-core";
 import type { Store } from "../state/store";
 import type { Result } from "../state/result";
@@ -20,7 +21,8 @@ export function mountStale(store: Store, panels: readonly ShownAnswer[], verdict
     ...panels.map(({ panel, shown }) =>
       effect(() => {
         const result = shown.value;
-        panel.classList.toggle("stale", result !== null && !sameScene(result.scene, store.scene.value));
+        const late = store.late.value && result !== null && !sameScene(result.scene, store.scene.value);
+        if (panel.classList.contains("stale") !== late) panel.classList.toggle("stale", late);
       }),
     ),
   ];

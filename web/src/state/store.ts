@@ -13,6 +13,8 @@ export interface Store {
   /** Python's latest answer; compare result.scene with scene to know whether it is current. */
   result: Signal<Result | null>;
   engine: Signal<EngineState>;
+  /** The answer has trailed the scene for longer than a moment (state/late.ts): dim it. */
+  late: Signal<boolean>;
   /** Plain sentences about input that was refused or replaced (a bad link, a bad number). */
   notices: Signal<readonly string[]>;
   /** The handle being dragged right now, if any (the view highlights it, the hash waits). */
@@ -27,6 +29,7 @@ export function createStore(scene: Scene, settings: Settings = DEFAULT_SETTINGS)
     settings: signal(settings),
     result: signal(null),
     engine: signal({ state: "loading", stage: "Starting Python…", progress: 0 }),
+    late: signal(false),
     notices: signal([]),
     dragging: signal(null),
     fan: signal(null),

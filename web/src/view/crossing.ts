@@ -1,6 +1,6 @@
 // The crossing point p, exactly as Python reported it (result.intersect.point): a ring that
 // always faces the camera, filled when the point is inside the triangle, hollow when it is only
-// on the triangle's plane. Dimmed while Python has not answered the latest scene yet.
+// on the triangle's plane. Dimmed while Python's answer is late for the scene on screen.
 import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector3 } from "three";
 import { COLORS } from "../state/palette";
 import type { Result } from "../state/result";
@@ -32,18 +32,21 @@ export class CrossingView {
     this.group.visible = false;
   }
 
-  /** Show Python's point if the answer has one; dim it if it answers an older scene. */
-  update(result: Result | null, scene: Scene): void {
+  /** Show Python's point if the answer has one; dim it if it is late (store.late) for `scene`. */
+  update(result: Result | null, scene: Scene, late: boolean): void {
     const point = result?.ok ? result.intersect.point : null;
     this.group.visible = point !== null;
     if (!result?.ok || point === null) return;
     this.point.fromArray(point);
     this.dot.visible = result.intersect.status === "inside";
-    const opacity = sameScene(result.scene, scene) ? 1 : STALE_OPACITY;
+    const opacity = late && !sameScene(result.scene, scene) ? STALE_OPACITY : 1;
     this.ringMaterial.opacity = opacity;
     this.dotMaterial.opacity = opacity;
-    this.label.element.style.opacity = String(opacity);
-    this.label.element.dataset.stale = String(opacity < 1);
+    const stale = String(opacity < 1);
+    if (this.label.element.dataset.stale !== stale) {
+      this.label.element.style.opacity = String(opacity);
+      this.label.element.dataset.stale = stale;
+    }
   }
 
   layout(stage: Stage): void {

@@ -14,6 +14,7 @@ import { createHint } from "./hint";
 import { boundingSphere, fitDistance } from "./math";
 import { NormalView } from "./normal";
 import { RayView } from "./ray";
+import type { Quality } from "./quality";
 import { createStage } from "./stage";
 import { DistanceView } from "./distance";
 import { TriangleView } from "./triangle";
@@ -36,6 +37,8 @@ export interface ViewHandle {
   showAnswer(visible: boolean): void;
   /** Renders now and returns the WebGL canvas (readable in this task) and the label layer. */
   capture(): { canvas: HTMLCanvasElement; root: HTMLElement };
+  /** How finely this machine draws (software renderers draw coarser while something moves). */
+  readonly quality: Quality;
   dispose(): void;
 }
 
@@ -85,7 +88,7 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
       stage.requestRender();
     }),
     effect(() => {
-      crossing.update(store.result.value, store.scene.value);
+      crossing.update(store.result.value, store.scene.value, store.late.value);
       // Distance mode: the ray is r = n̂ (drawn from Python's foot), not the scene's r.
       const distanceMode = store.settings.value.mode === "distance";
       distance.update(store.result.value, distanceMode && answerShown.value);
@@ -99,6 +102,7 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
       stage.requestRender();
     }),
     mountFanLegend(stage.root, store),
+    effect(() => stage.setMoving(store.dragging.value !== null)),
     effect(() => {
       const active = store.dragging.value ?? hovered.value;
       handles.highlight(active);
@@ -132,6 +136,7 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
   const look = new Vector3();
 
   return {
+    quality: stage.quality,
     screenPosition: (name) => handles.screenPosition(stage, name),
     viewDirection() {
       stage.camera.getWorldDirection(look);

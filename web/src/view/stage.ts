@@ -15,6 +15,7 @@ import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import { LineMaterial } from "three/addons/lines/LineMaterial.js";
 import { worldPerPixel } from "./math";
+import { probeQuality, type Quality } from "./quality";
 
 export const BACKGROUND = "#f8fafc";
 
@@ -30,6 +31,10 @@ export interface Stage {
   readonly controls: OrbitControls;
   /** Viewport size in CSS pixels. */
   readonly size: { width: number; height: number };
+  /** How finely this machine draws (view/quality.ts). */
+  readonly quality: Quality;
+  /** Something moves (a drag, an orbit): draw at the quality's moving resolution until false. */
+  setMoving(moving: boolean): void;
   /** Ask for a render in the next animation frame (many calls, one render). */
   requestRender(): void;
   /** Register a hook run before each render; returns its removal. */
@@ -43,14 +48,14 @@ export interface Stage {
   dispose(): void;
 }
 
-export function createStage(container: HTMLElement): Stage {
+export function createStage(container: HTMLElement, quality: Quality = probeQuality()): Stage {
   const root = document.createElement("div");
   root.className = "rt-view";
   root.dataset.testid = "view";
   container.append(root);
 
-  const renderer = new WebGLRenderer({ antialias: true, alpha: false });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  const renderer = new WebGLRenderer({ antialias: quality.antialias, alpha: false });
+  renderer.setPixelRatio(quality.restRatio);
   renderer.setClearColor(new Color(BACKGROUND), 1);
   const canvas = renderer.domElement;
   canvas.className = "rt-canvas";
@@ -90,6 +95,13 @@ export function createStage(container: HTMLElement): Stage {
     camera,
     controls,
     size,
+    quality,
+    setMoving(moving) {
+      const ratio = moving ? quality.movingRatio : quality.restRatio;
+      if (ratio === renderer.getPixelRatio() || disposed) return;
+      renderer.setPixelRatio(ratio); // resizes, and so clears, the drawing buffer:
+      render(); // draw again at once so no blank frame is shown
+    },
     requestRender() {
       if (frame || disposed) return;
       frame = requestAnimationFrame(() => {
@@ -169,6 +181,8 @@ export function createStage(container: HTMLElement): Stage {
   resize(rect.width, rect.height);
 
   controls.addEventListener("change", stage.requestRender);
+  controls.addEventListener("start", () => stage.setMoving(true));
+  controls.addEventListener("end", () => stage.setMoving(false));
   return stage;
 }
 

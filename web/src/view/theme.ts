@@ -66,7 +66,7 @@ export function applyLook(stage: Stage, look: ViewLook): void {
   const bg = THEMES[look.theme].page.bg;
   if (stage.scene.background instanceof Color) stage.scene.background.set(bg);
   stage.renderer.setClearColor(bg, 1);
-  stage.root.dataset.theme = look.theme;
+  if (stage.root.dataset.theme !== look.theme) stage.root.dataset.theme = look.theme;
   stage.scene.userData.look = stamp;
 }
 

@@ -1,0 +1,81 @@
+import { describe, expect, it } from "vitest";
+import katex from "katex";
+import { decodeText, textDiff } from "../../web/src/panels/markup-diff";
+import { texMatrix, texNumericSystem } from "../../web/src/panels/tex";
+import { DEFAULT_ANSWER } from "./fixtures";
+
+const render = (tex: string) => katex.renderToString(tex, { displayMode: true, output: "htmlAndMathml" });
+
+describe("textDiff", () => {
+  it("finds the text runs that changed when only numbers moved", () => {
+    const before = render(
+      texMatrix([
+        [1.5, 2, 3],
+        [4, 5, 6],
+        [7, 8, 9],
+      ]),
+    );
+    const after = render(
+      texMatrix([
+        [1.25, 2, 3],
+        [4, 5, 6],
+        [7, 8, 9.5],
+      ]),
+    );
+    const changes = textDiff(before, after);
+    expect(changes).not.toBeNull();
+    const changed = changes!.texts.map(([, text]) => text);
+    // HTML (1.25, 9.5), MathML <mn> (1.25, 9.5) and the TeX annotation.
+    expect(changed.filter((t) => t === "1.25")).toHaveLength(2);
+    expect(changed.filter((t) => t === "9.5")).toHaveLength(2);
+    expect(changed.some((t) => t.includes("1.25") && t.includes("\\begin{bmatrix}"))).toBe(true);
+    expect(changes!.count).toBeGreaterThan(changes!.texts.length);
+  });
+
+  it("refuses when the structure changed (a sign appears, a number gets an exponent)", () => {
+    const base = render(
+      texMatrix([
+        [1.5, 2, 3],
+        [4, 5, 6],
+        [7, 8, 9],
+      ]),
+    );
+    expect(
+      textDiff(
+        base,
+        render(
+          texMatrix([
+            [-1.5, 2, 3],
+            [4, 5, 6],
+            [7, 8, 9],
+          ]),
+        ),
+      ),
+    ).toBeNull();
+    expect(
+      textDiff(
+        base,
+        render(
+          texMatrix([
+            [1.5e-9, 2, 3],
+            [4, 5, 6],
+            [7, 8, 9],
+          ]),
+        ),
+      ),
+    ).toBeNull();
+    expect(textDiff("", base)).toBeNull();
+  });
+
+  it("reports no changes for identical markup, and counts the runs the DOM will hold", () => {
+    const markup = render(texNumericSystem(DEFAULT_ANSWER.intersect));
+    const same = textDiff(markup, markup)!;
+    expect(same.texts).toEqual([]);
+    const runs = markup.split(/<[^>]*>/).filter((t) => t !== "").length;
+    expect(same.count).toBe(runs);
+  });
+
+  it("decodes the entities KaTeX writes", () => {
+    expect(decodeText("a &amp; b &lt;c&gt; &quot;d&quot; &#x27;e&#39; &nbsp;")).toBe("a & b <c> \"d\" 'e' \u00a0");
+  });
+});
