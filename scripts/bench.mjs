@@ -113,6 +113,8 @@ await page.evaluate(() => {
   };
   requestAnimationFrame(frame);
 });
+const texBefore = await page.evaluate(() => ({ ...window.__raytri.tex }));
+const quality = await page.evaluate(() => window.__raytri.view.quality);
 const start = await page.evaluate(() => window.__raytri.view.screenPosition("v2"));
 await page.mouse.move(start.x, start.y);
 await page.mouse.down();
@@ -130,6 +132,8 @@ const probe = await page.evaluate(() => {
   return window.__probe;
 });
 await page.mouse.up();
+const texAfter = await page.evaluate(() => ({ ...window.__raytri.tex }));
+const tex = Object.fromEntries(["renders", "patched"].map((k) => [k, texAfter[k] - texBefore[k]]));
 const latencies = [];
 for (const [i, move] of probe.moves.entries()) {
   const later = new Set(probe.moves.slice(i).map((m) => m.scene));
@@ -217,7 +221,10 @@ const figures = {
   js_rays_per_s: Math.round(median(js)),
 };
 
-const machine = `${cpus().length} × ${cpus()[0]?.model.trim()}, ${(totalmem() / 2 ** 30).toFixed(0)} GB, load average ${loadavg()[0].toFixed(1)}; headless Chromium ${chromiumVersion}`;
+const drawing = quality.software
+  ? `software WebGL (${quality.renderer.replace(/^ANGLE \((.*)\)$/, "$1").slice(0, 60)}): no MSAA, ${quality.movingRatio}× pixels while moving, ${quality.restRatio}× at rest`
+  : `GPU WebGL (${quality.renderer.slice(0, 60)})`;
+const machine = `${cpus().length} × ${cpus()[0]?.model.trim()}, ${(totalmem() / 2 ** 30).toFixed(0)} GB, load average ${loadavg()[0].toFixed(1)}; headless Chromium ${chromiumVersion}; ${drawing}`;
 const rows = [
   ["floor_ms", figures.floor_ms, "bare page: Pyodide + numpy + import numpy (median of " + RUNS + " cold loads)"],
   ["cold_ms", figures.cold_ms, "the app: navigation → first Python answer on screen (median)"],
@@ -226,7 +233,11 @@ const rows = [
   ["interactive_ms", figures.interactive_ms, "navigation → a handle can be dragged"],
   ["drag_p50_ms", figures.drag_p50_ms, `pointer move → Python's value in the DOM (${latencies.length} of 600 moves)`],
   ["drag_p95_ms", figures.drag_p95_ms, ""],
-  ["frames_dropped", figures.frames_dropped, `during the drag (${probe.frames.length} frames)`],
+  [
+    "frames_dropped",
+    figures.frames_dropped,
+    `during the drag (${probe.frames.length} frames; equations: ${tex.patched} numbers-only updates, ${tex.renders} full renders)`,
+  ],
   ["long_tasks", figures.long_tasks, "main-thread tasks > 50 ms during the drag"],
   ["leak.js_heap_bytes", leak.js_heap_bytes, "JS heap growth over 10,000 solves (after GC)"],
   ["leak.wasm_heap_bytes", leak.wasm_heap_bytes, "Pyodide wasm memory growth"],

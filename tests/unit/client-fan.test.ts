@@ -33,7 +33,7 @@ function setup(heartbeatMs = 0) {
     heartbeatMs,
   });
   const worker = () => workers.at(-1)!;
-  const ready = () => worker().emit({ type: "ready", versions: {}, startMs: 1 });
+  const ready = () => worker().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
   return { client, workers, worker, engine, fans, ready };
 }
 

@@ -18,7 +18,7 @@ function setup() {
     solveTimeoutMs: 1000,
   });
   const worker = () => workers.at(-1)!;
-  worker().emit({ type: "ready", versions: {}, startMs: 1 });
+  worker().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
   return { client, workers, worker, results };
 }
 
@@ -59,7 +59,7 @@ describe("SolverClient.loadSolver", () => {
     expect(outcome).toMatchObject({ ok: false, stopped: expect.stringContaining("did not return within 1 s") });
     expect(t.workers).toHaveLength(2);
     expect(t.workers[1]!.sent.map((m) => m.type)).toEqual(["init"]); // shipped sources only
-    t.worker().emit({ type: "ready", versions: {}, startMs: 1 });
+    t.worker().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
     expect(t.worker().last("solve").scene).toEqual(at(3)); // the scene is solved again
   });
 });

@@ -31,7 +31,7 @@ function setup() {
     startTimeoutMs: 5000,
   });
   const worker = () => workers.at(-1)!;
-  const ready = () => worker().emit({ type: "ready", versions: { numpy: "2.4.3" }, startMs: 10 });
+  const ready = () => worker().emit({ type: "ready", versions: { numpy: "2.4.3" }, startMs: 10, fromSnapshot: false });
   return { client, workers, worker, engine, results, ready };
 }
 
@@ -161,7 +161,7 @@ describe("SolverClient", () => {
     const t = setup();
     const old = t.worker();
     t.client.restart();
-    old.emit({ type: "ready", versions: {}, startMs: 1 });
+    old.emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
     expect(t.engine.at(-1)?.state).toBe("loading");
   });
 });

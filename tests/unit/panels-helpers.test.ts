@@ -30,12 +30,13 @@ describe("engineView", () => {
     expect(engineView({ state: "loading", stage: "x", progress: 7 }).progress).toBe(1);
   });
   it("shows versions and start-up time when ready", () => {
-    expect(engineView({ state: "ready", versions: { numpy: "2.4.3" }, startMs: 1890 }).text).toBe(
+    expect(engineView({ state: "ready", versions: { numpy: "2.4.3" }, startMs: 1890, fromSnapshot: false }).text).toBe(
       "Python ready · numpy 2.4.3 · 1.9 s",
     );
-    expect(engineView({ state: "ready", versions: { python: "3.13.2", numpy: "2.4.3" }, startMs: 950 }).text).toBe(
-      "Python 3.13.2 ready · numpy 2.4.3 · 0.95 s",
-    );
+    expect(
+      engineView({ state: "ready", versions: { python: "3.13.2", numpy: "2.4.3" }, startMs: 950, fromSnapshot: true })
+        .text,
+    ).toBe("Python 3.13.2 ready · numpy 2.4.3 · 0.95 s");
   });
   it("shows the error", () => {
     expect(engineView({ state: "error", message: "404" })).toMatchObject({

@@ -22,7 +22,7 @@ export function mountEngine(store: Store, root: HTMLElement, onRetry?: () => voi
       engine.state === "ready"
         ? Object.entries(engine.versions)
             .map(([name, version]) => `${name} ${version}`)
-            .join(", ")
+            .join(", ") + (engine.fromSnapshot ? "; started from a memory snapshot" : "")
         : "";
     setText(text, view.text);
     setText(percent, view.percent);

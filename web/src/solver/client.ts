@@ -215,7 +215,8 @@ export class SolverClient {
       case "ready":
         this.clearTimer();
         this.ready = true;
-        this.options.onEngine({ state: "ready", versions: message.versions, startMs: message.startMs });
+        const { versions, startMs, fromSnapshot } = message;
+        this.options.onEngine({ state: "ready", versions, startMs, fromSnapshot });
         this.pump();
         this.fanChannel.setReady(true);
         break;

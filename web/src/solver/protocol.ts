@@ -39,7 +39,7 @@ export interface FanAnswer {
 
 export type FromWorker =
   | { type: "progress"; stage: string; progress: number }
-  | { type: "ready"; versions: Record<string, string>; startMs: number }
+  | { type: "ready"; versions: Record<string, string>; startMs: number; fromSnapshot: boolean }
   | { type: "answer"; id: number; json: string; ms: number }
   | { type: "failed"; message: string }
   /** The edited files are in use (ok), or were refused with Python's traceback (the last good kept). */

@@ -31,20 +31,50 @@ async function fetchSources(sources: SolverSource[]): Promise<[string, string][]
  * so the warning and any unhandled rejection during start-up are turned into an error here.
  */
 let starting = true;
-function startFailure(): Promise<never> {
-  return new Promise((_, reject) => {
-    const warn = console.warn.bind(console);
-    console.warn = (...args: unknown[]) => {
-      warn(...args);
-      const text = args.map(String).join(" ");
-      if (starting && /instantiation failed|HTTP status code is not ok|Aborted/i.test(text)) reject(new Error(text));
-    };
-    self.addEventListener("unhandledrejection", (event) => {
-      if (!starting) return;
-      event.preventDefault();
-      reject(event.reason instanceof Error ? event.reason : new Error(String(event.reason)));
-    });
-  });
+let failStart: ((err: Error) => void) | null = null;
+const warn = console.warn.bind(console);
+console.warn = (...args: unknown[]) => {
+  warn(...args);
+  const text = args.map(String).join(" ");
+  if (starting && /instantiation failed|HTTP status code is not ok|Aborted/i.test(text)) failStart?.(new Error(text));
+};
+self.addEventListener("unhandledrejection", (event) => {
+  if (!starting || !failStart) return;
+  event.preventDefault();
+  failStart(event.reason instanceof Error ? event.reason : new Error(String(event.reason)));
+});
+
+/** loadPyodide, failing instead of hanging (see above). */
+function boot(options: Parameters<typeof loadPyodide>[0]): Promise<PyodideAPI> {
+  const failure = new Promise<never>((_, reject) => (failStart = reject));
+  return Promise.race([loadPyodide(options), failure]).finally(() => (failStart = null));
+}
+
+/**
+ * The start-up snapshot (scripts/make-snapshot.mjs): Python's memory just after it started,
+ * restored instead of booting (numpy is loaded after it as usual). Null if it is not there.
+ */
+async function fetchSnapshot(indexURL: string): Promise<Promise<ArrayBuffer> | null> {
+  try {
+    const response = await fetch(`${indexURL}snapshot.bin`);
+    return response.ok ? response.arrayBuffer() : null;
+  } catch {
+    return null;
+  }
+}
+
+/** The runtime with numpy: from the snapshot when it restores, else booted from scratch. */
+async function loadRuntime(indexURL: string): Promise<{ pyodide: PyodideAPI; fromSnapshot: boolean }> {
+  const snapshot = await fetchSnapshot(indexURL);
+  if (snapshot) {
+    try {
+      return { pyodide: await boot({ indexURL, packages: ["numpy"], _loadSnapshot: snapshot }), fromSnapshot: true };
+    } catch (err) {
+      // A snapshot from another runtime build or a damaged file: start the normal way.
+      console.warn(`raytri: the start-up snapshot did not restore (${String(err)}); starting Python from scratch`);
+    }
+  }
+  return { pyodide: await boot({ indexURL, packages: ["numpy"] }), fromSnapshot: false };
 }
 
 /** Start-up: the runtime, numpy and the solver files are all requested at once (no chain). */
@@ -54,8 +84,9 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   // The solver files download while the runtime and numpy do.
   const files = fetchSources(sources);
   let pyodide: PyodideAPI;
+  let fromSnapshot: boolean;
   try {
-    pyodide = await Promise.race([loadPyodide({ indexURL, packages: ["numpy"] }), startFailure()]);
+    ({ pyodide, fromSnapshot } = await loadRuntime(indexURL));
   } catch (err) {
     throw new Error(`Python (Pyodide) or numpy failed to load from ${indexURL}: ${String(err)}`);
   }
@@ -80,7 +111,7 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   versions.pyodide = pyodide.version;
   exposeMemory(pyodide);
   starting = false;
-  post({ type: "ready", versions, startMs: performance.now() - t0 });
+  post({ type: "ready", versions, startMs: performance.now() - t0, fromSnapshot });
 }
 
 // ---- Edited solver files (the Python tab) ----

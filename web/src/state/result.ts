@@ -49,5 +49,11 @@ export type Result = SolverAnswer & {
 /** The solver engine's life cycle, shown by the loading panel and the `engine` test hook. */
 export type EngineState =
   | { state: "loading"; stage: string; progress: number }
-  | { state: "ready"; versions: Record<string, string>; startMs: number }
+  | {
+      state: "ready";
+      versions: Record<string, string>;
+      startMs: number;
+      /** Restored from the start-up snapshot (public/pyodide/snapshot.bin) rather than booted. */
+      fromSnapshot: boolean;
+    }
   | { state: "error"; message: string };
