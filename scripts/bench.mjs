@@ -222,7 +222,7 @@ const figures = {
 };
 
 const drawing = quality.software
-  ? `software WebGL (${quality.renderer.replace(/^ANGLE \((.*)\)$/, "$1").slice(0, 60)}): no MSAA, ${quality.movingRatio}× pixels while moving, ${quality.restRatio}× at rest`
+  ? `software WebGL (${quality.renderer.match(/SwiftShader|llvmpipe|softpipe/i)?.[0] ?? quality.renderer.slice(0, 60)}): no MSAA, ${quality.movingRatio}× pixels while moving, ${quality.restRatio}× at rest`
   : `GPU WebGL (${quality.renderer.slice(0, 60)})`;
 const machine = `${cpus().length} × ${cpus()[0]?.model.trim()}, ${(totalmem() / 2 ** 30).toFixed(0)} GB, load average ${loadavg()[0].toFixed(1)}; headless Chromium ${chromiumVersion}; ${drawing}`;
 const rows = [

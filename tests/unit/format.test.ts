@@ -22,6 +22,8 @@ describe("formatNumber", () => {
     expect(formatVec([1, 0.25, -3])).toBe("(1, 0.25, -3)");
     expect(texNumber(2.5e-7)).toBe("2.5{\\times}10^{-7}");
     expect(texNumber(null)).toBe("\\text{—}");
+    expect(texNumber(-0.325)).toBe("\\text{−0.325}"); // one run whatever the sign (patched in place)
+    expect(texNumber(12)).toBe("\\text{12}");
   });
 
   it("gives exact strings that read back", () => {

@@ -43,7 +43,7 @@ describe("walkthrough steps", () => {
     expect(inside.match(/checkmark/g)).toHaveLength(3);
     const past = texInsideTest(0.75, 0.5, null);
     expect(past.match(/checkmark/g)).toHaveLength(2);
-    expect(past).toContain("u + v = 1.25");
+    expect(past).toContain("u + v = \\text{1.25}");
     // −1e−17 is 0 within a rounding bound of 1e−16.
     expect(texInsideTest(-1e-17, 0.5, [0, 1e-16, 1e-16]).match(/checkmark/g)).toHaveLength(3);
     expect(texInsideTest(-1e-17, 0.5, [0, 0, 0]).match(/checkmark/g)).toHaveLength(2);

@@ -4,7 +4,8 @@ import { decodeText, textDiff } from "../../web/src/panels/markup-diff";
 import { texMatrix, texNumericSystem } from "../../web/src/panels/tex";
 import { DEFAULT_ANSWER } from "./fixtures";
 
-const render = (tex: string) => katex.renderToString(tex, { displayMode: true, output: "htmlAndMathml" });
+const render = (tex: string) =>
+  katex.renderToString(tex, { displayMode: true, output: "htmlAndMathml", strict: "ignore" });
 
 describe("textDiff", () => {
   it("finds the text runs that changed when only numbers moved", () => {
@@ -32,39 +33,27 @@ describe("textDiff", () => {
     expect(changes!.count).toBeGreaterThan(changes!.texts.length);
   });
 
-  it("refuses when the structure changed (a sign appears, a number gets an exponent)", () => {
-    const base = render(
-      texMatrix([
-        [1.5, 2, 3],
-        [4, 5, 6],
-        [7, 8, 9],
-      ]),
+  const M = (first: number, colors: ("r" | null)[] = []) =>
+    render(
+      texMatrix(
+        [
+          [first, 2, 3],
+          [4, 5, 6],
+          [7, 8, 9],
+        ],
+        colors,
+      ),
     );
-    expect(
-      textDiff(
-        base,
-        render(
-          texMatrix([
-            [-1.5, 2, 3],
-            [4, 5, 6],
-            [7, 8, 9],
-          ]),
-        ),
-      ),
-    ).toBeNull();
-    expect(
-      textDiff(
-        base,
-        render(
-          texMatrix([
-            [1.5e-9, 2, 3],
-            [4, 5, 6],
-            [7, 8, 9],
-          ]),
-        ),
-      ),
-    ).toBeNull();
-    expect(textDiff("", base)).toBeNull();
+
+  it("refuses when the structure changed (a number gets an exponent, a column a colour)", () => {
+    expect(textDiff(M(1.5), M(1.5e-9))).toBeNull();
+    expect(textDiff(M(1.5), M(1.5, ["r"]))).toBeNull();
+    expect(textDiff("", M(1.5))).toBeNull();
+  });
+
+  it("lets a number change sign in place (texNumber writes it as one text run)", () => {
+    const changes = textDiff(M(1.5), M(-1.5));
+    expect(changes?.texts.map(([, text]) => text).filter((t) => t === "−1.5")).toHaveLength(2);
   });
 
   it("reports no changes for identical markup, and counts the runs the DOM will hold", () => {

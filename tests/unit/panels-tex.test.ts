@@ -40,6 +40,9 @@ const parallel: Intersection = {
 const parses = (tex: string) =>
   expect(() => katex.renderToString(tex, { throwOnError: true, displayMode: true })).not.toThrow();
 
+/** A plain number as texNumber writes it: one text run, with a true minus. */
+const T = (s: string) => `\\text{${s.replace("-", "−")}}`;
+
 describe("panels TeX builders", () => {
   it("all parse in KaTeX, for a hit and for the parallel case", () => {
     for (const x of [hit, parallel]) {
@@ -79,46 +82,48 @@ describe("panels TeX builders", () => {
           [-0.1, 0, 2],
           [1, 0, 0],
         ]
-          .map((row) => row.map((x, j) => paint((["r", "e12", "e13"] as const)[j]!, String(x))).join(" & "))
+          .map((row) => row.map((x, j) => paint((["r", "e12", "e13"] as const)[j]!, T(String(x)))).join(" & "))
           .join(" \\\\ ") +
         " \\end{bmatrix}",
     );
-    expect(tex).toContain(`{\\color{${COLORS.r}}-0.1}`);
+    expect(tex).toContain(`{\\color{${COLORS.r}}\\text{−0.1}}`);
   });
 
   it("folds −0 and uses ×10^k for tiny and huge numbers", () => {
     expect(texColumn([-0, 1.5e-7, 123456])).toBe(
-      "\\begin{bmatrix} 0 \\\\ 1.5{\\times}10^{-7} \\\\ 1.235{\\times}10^{5} \\end{bmatrix}",
+      `\\begin{bmatrix} ${T("0")} \\\\ 1.5{\\times}10^{-7} \\\\ 1.235{\\times}10^{5} \\end{bmatrix}`,
     );
-    expect(texTuple([2, 0, -1])).toBe("(2,\\, 0,\\, -1)");
+    expect(texTuple([2, 0, -1])).toBe(`(${T("2")},\\, ${T("0")},\\, ${T("-1")})`);
   });
 
   it("shows e12, e13 and n = e12 × e13 with numbers in their colours", () => {
     const tex = texEdges(hit);
-    expect(tex).toContain(paint("e12", "(2,\\, 0,\\, 0)"));
-    expect(tex).toContain(paint("e13", "(0,\\, 2,\\, 0)"));
-    expect(tex).toContain(paint("n", "(0,\\, 0,\\, 4)"));
+    expect(tex).toContain(paint("e12", `(${T("2")},\\, ${T("0")},\\, ${T("0")})`));
+    expect(tex).toContain(paint("e13", `(${T("0")},\\, ${T("2")},\\, ${T("0")})`));
+    expect(tex).toContain(paint("n", `(${T("0")},\\, ${T("0")},\\, ${T("4")})`));
     expect(tex).toContain("\\times");
   });
 
   it("shows the inverse, or that there is none because det = 0", () => {
-    expect(texInverse(hit)).toContain("^{-1} = \\begin{bmatrix} 0 & 0 & 1 \\\\ 0.5 & 0 & 0.05");
+    expect(texInverse(hit)).toContain(
+      `^{-1} = \\begin{bmatrix} ${T("0")} & ${T("0")} & ${T("1")} \\\\ ${T("0.5")} & ${T("0")} & ${T("0.05")}`,
+    );
     expect(texInverse(parallel)).toContain("\\text{does not exist: } \\det = 0");
     expect(texInverse({ inverse: null, det: 1e-18 })).toContain("\\det = 1{\\times}10^{-18} \\approx 0");
   });
 
   it("gives det = −r · n, and the condition number only when Python sent one", () => {
     expect(texDeterminant(hit)).toContain("\\cdot");
-    expect(texDeterminant(hit)).toContain("= 4");
-    expect(texDeterminant(hit)).toContain("\\kappa = 2.013");
+    expect(texDeterminant(hit)).toContain(`= ${T("4")}`);
+    expect(texDeterminant(hit)).toContain(`\\kappa = ${T("2.013")}`);
     expect(texDeterminant(parallel)).not.toContain("kappa");
   });
 
   it("writes the solution as inverse × rhs = [α u v] with Python's numbers", () => {
     const tex = texSolution(hit);
-    expect(tex.startsWith("= \\begin{bmatrix} 0 & 0 & 1")).toBe(true);
+    expect(tex.startsWith(`= \\begin{bmatrix} ${T("0")} & ${T("0")} & ${T("1")}`)).toBe(true);
     expect(tex).toContain(
-      "\\begin{bmatrix} 0.5 \\\\ 0.5 \\\\ 1.5 \\end{bmatrix} = \\begin{bmatrix} 1.5 \\\\ 0.325 \\\\ 0.325",
+      `\\begin{bmatrix} ${T("0.5")} \\\\ ${T("0.5")} \\\\ ${T("1.5")} \\end{bmatrix} = \\begin{bmatrix} ${T("1.5")} \\\\ ${T("0.325")} \\\\ ${T("0.325")}`,
     );
     expect(texSolution(parallel)).toContain("no solution");
   });
@@ -126,7 +131,7 @@ describe("panels TeX builders", () => {
   it("writes the crossing point both ways, in the point's colour", () => {
     expect(texPointAlphaFormula()).toContain("\\alpha\\,");
     expect(texPointUVFormula()).toContain("\\vec{v}_1 + u\\,");
-    expect(texPointValue([0.65, 0.65, 0])).toContain(paint("point", "0.65"));
+    expect(texPointValue([0.65, 0.65, 0])).toContain(paint("point", T("0.65")));
     expect(texPointValue(null)).toBe("= \\text{—}");
   });
 });

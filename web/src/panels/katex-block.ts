@@ -5,7 +5,13 @@
 import katex from "katex";
 import { textDiff } from "./markup-diff";
 
-const OPTIONS = { throwOnError: false, displayMode: true, output: "htmlAndMathml" } as const;
+const OPTIONS = {
+  throwOnError: false,
+  displayMode: true,
+  output: "htmlAndMathml",
+  // texNumber writes a true minus (−) in text mode, which KaTeX's fonts have but its tables lack.
+  strict: (code: string) => (code === "unknownSymbol" ? "ignore" : "warn"),
+} as const;
 
 /** How much KaTeX work the panels did (window.__raytri.tex; npm run bench reports it). */
 export const texStats = { renders: 0, patched: 0, skipped: 0, ms: 0 };

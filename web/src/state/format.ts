@@ -18,12 +18,16 @@ function trimZeros(s: string): string {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
 }
 
-/** The same number for KaTeX: a TeX minus, and ×10^k instead of e-notation. */
+/**
+ * The same number for KaTeX: ×10^k instead of e-notation. A plain number is one text run with a
+ * true minus (−), so its sign can change without changing KaTeX's markup: a drag then rewrites
+ * the digits in place (panels/katex-block.ts) instead of rebuilding the equation.
+ */
 export function texNumber(x: number | null | undefined, digits = 4): string {
   const s = formatNumber(x, digits);
   if (s === "—") return "\\text{—}";
   const m = /^(-?[\d.]+)e(-?\d+)$/.exec(s);
-  return m ? `${m[1]}{\\times}10^{${m[2]}}` : s;
+  return m ? `${m[1]}{\\times}10^{${m[2]}}` : `\\text{${s.replace("-", "−")}}`;
 }
 
 /** A vector as "(x, y, z)" for plain text and screen readers. */
