@@ -55,7 +55,9 @@ test("during a drag the matrix's numbers are rewritten in place, and end as Pyth
   const shown = Number(m[0]![1]!.toPrecision(4)).toString();
   await expect(matrix.locator(".katex-html")).toContainText(shown);
   await expect(matrix.locator("annotation")).toContainText(shown); // the MathML's TeX too
-  await expect(matrix.locator("mtext").filter({ hasText: new RegExp(`^${shown.replace(".", "\\.")}$`) })).toHaveCount(1);
+  await expect(matrix.locator("mtext").filter({ hasText: new RegExp(`^${shown.replace(".", "\\.")}$`) })).toHaveCount(
+    1,
+  );
 });
 
 test("'updating…' appears only once Python's answer is late, and goes when it arrives", async ({ page }) => {
