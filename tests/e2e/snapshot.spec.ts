@@ -52,3 +52,21 @@ for (const [what, body] of [
     await expectPythonMatches(page);
   });
 }
+
+test("numpy's wheel downloads while the runtime does: no fetch waits for Python to start", async ({ page }) => {
+  let wheelAsked = false;
+  let wheelAskedWhileWasmHeld = false;
+  page.on("request", (r) => {
+    if (/numpy-.*\.whl$/.test(r.url())) wheelAsked = true;
+  });
+  // Hold the runtime's wasm back: Python cannot start until it arrives.
+  await page.route("**/pyodide/pyodide.asm.wasm", async (route) => {
+    for (let i = 0; i < 100 && !wheelAsked; i++) await new Promise((r) => setTimeout(r, 50));
+    wheelAskedWhileWasmHeld = wheelAsked;
+    await route.continue();
+  });
+  await openApp(page);
+  expect(wheelAskedWhileWasmHeld).toBe(true);
+  await settledScene(page);
+  await expectPythonMatches(page);
+});

@@ -52,36 +52,33 @@ function boot(options: Parameters<typeof loadPyodide>[0]): Promise<PyodideAPI> {
 
 /**
  * The start-up snapshot (scripts/make-snapshot.mjs): Python's memory just after it started,
- * restored instead of booting (numpy is loaded after it as usual). Null if it is not there.
+ * restored instead of booting (numpy is loaded after it as usual). Rejects if it is not there.
  */
-async function fetchSnapshot(indexURL: string): Promise<Promise<ArrayBuffer> | null> {
-  try {
-    const response = await fetch(`${indexURL}snapshot.bin`);
-    return response.ok ? response.arrayBuffer() : null;
-  } catch {
-    return null;
-  }
+async function fetchSnapshot(indexURL: string): Promise<ArrayBuffer> {
+  const response = await fetch(`${indexURL}snapshot.bin`);
+  if (!response.ok) throw new Error(`HTTP ${response.status}`);
+  return response.arrayBuffer();
 }
 
 /** The runtime with numpy: from the snapshot when it restores, else booted from scratch. */
 async function loadRuntime(indexURL: string): Promise<{ pyodide: PyodideAPI; fromSnapshot: boolean }> {
-  const snapshot = await fetchSnapshot(indexURL);
-  if (snapshot) {
-    try {
-      return { pyodide: await boot({ indexURL, packages: ["numpy"], _loadSnapshot: snapshot }), fromSnapshot: true };
-    } catch (err) {
-      // A snapshot from another runtime build or a damaged file: start the normal way.
-      console.warn(`raytri: the start-up snapshot did not restore (${String(err)}); starting Python from scratch`);
-    }
+  // Not awaited here: the runtime's own files download alongside the snapshot.
+  const snapshot = fetchSnapshot(indexURL);
+  snapshot.catch(() => {}); // handled by loadPyodide, or moot if it fails first
+  try {
+    return { pyodide: await boot({ indexURL, packages: ["numpy"], _loadSnapshot: snapshot }), fromSnapshot: true };
+  } catch (err) {
+    // No snapshot, a damaged one, or one from another runtime build: start the normal way.
+    console.warn(`raytri: the start-up snapshot did not restore (${String(err)}); starting Python from scratch`);
   }
   return { pyodide: await boot({ indexURL, packages: ["numpy"] }), fromSnapshot: false };
 }
 
-/** Start-up: the runtime, numpy and the solver files are all requested at once (no chain). */
+/** Start-up: the runtime, the snapshot, numpy and the solver files are all requested at once. */
 async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   const t0 = performance.now();
   progress("Loading Python (Pyodide) and numpy…", 0.1);
-  // The solver files download while the runtime and numpy do.
+  // The solver files download while the runtime does (Pyodide fetches numpy's wheel early itself).
   const files = fetchSources(sources);
   let pyodide: PyodideAPI;
   let fromSnapshot: boolean;
