@@ -22,7 +22,7 @@ export function mountStale(store: Store, panels: readonly ShownAnswer[], verdict
       effect(() => {
         const result = shown.value;
         const late = store.late.value && result !== null && !sameScene(result.scene, store.scene.value);
-        if (panel.classList.contains("stale") !== late) panel.classList.toggle("stale", late);
+        panel.classList.toggle("stale", late); // no mutation when it already is so
       }),
     ),
   ];

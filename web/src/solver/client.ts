@@ -215,8 +215,12 @@ export class SolverClient {
       case "ready":
         this.clearTimer();
         this.ready = true;
-        const { versions, startMs, fromSnapshot } = message;
-        this.options.onEngine({ state: "ready", versions, startMs, fromSnapshot });
+        this.options.onEngine({
+          state: "ready",
+          versions: message.versions,
+          startMs: message.startMs,
+          fromSnapshot: message.fromSnapshot,
+        });
         this.pump();
         this.fanChannel.setReady(true);
         break;
