@@ -61,8 +61,15 @@ async function floorLoad() {
   return ms;
 }
 
-async function appLoads() {
+/** A context whose pages have the test hooks (window.__raytri) switched on. */
+async function hookedContext() {
   const context = await browser.newContext({ viewport });
+  await context.addInitScript(() => Object.assign(window, { __raytriHooks: true }));
+  return context;
+}
+
+async function appLoads() {
+  const context = await hookedContext();
   const page = await context.newPage();
   await page.goto(server.url);
   const interactive = await until(page, DRAGGABLE);
@@ -87,7 +94,7 @@ for (let i = 0; i < RUNS; i++) {
 
 // Drag: 600 real pointer moves at 60 Hz; latency from each move to the first Python answer in
 // the DOM for that scene or a later one; dropped frames and long tasks meanwhile.
-const context = await browser.newContext({ viewport });
+const context = await hookedContext();
 const page = await context.newPage();
 await page.goto(server.url);
 await until(page, ANSWERED);
@@ -188,10 +195,7 @@ for (let i = 0; i < 3; i++) {
     { timeout: 120_000 },
   );
   batchMs.push(await page.evaluate(() => window.__raytri.store.fan.value.ms));
-  await page.evaluate((i) => {
-    const store = window.__raytri.store;
-    store.scene.value = { ...store.scene.value, P: [0.5 + 0.01 * (i + 1), 0.5, 1.5] };
-  }, i);
+  await page.evaluate((i) => window.__raytri.actions.setScene({ P: [0.5 + 0.01 * (i + 1), 0.5, 1.5] }), i);
 }
 const js = [];
 for (let i = 0; i < 3; i++)

@@ -1,7 +1,7 @@
 // axe-core in every mode: no serious or critical violations (WCAG 2.1 A/AA rules), once Python's
 // answer is on screen. Also: the verdict and α, u, v are announced politely when they change.
 import AxeBuilder from "@axe-core/playwright";
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -12,7 +12,7 @@
 // BLAS/LAPACK build (and libm) than the CPython wheel, so the 3×3 LU factorization and the
 // products round differently in the last bits.
 import { spawnSync } from "node:child_process";
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { openApp, pageErrors, prng, type Scene, type Vec3 } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // The build under a strict Content-Security-Policy (README, "Embedding it"): served by a plain
 // sirv server that sends the header on every response, the app reaches ready and solves.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { serveDist } from "../../scripts/serve-dist.mjs";
 import { cramer, expectClose, numbers, settledScene } from "./app";
 

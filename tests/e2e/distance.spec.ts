@@ -1,5 +1,5 @@
 // Distance mode: Python's closest_point on the page for a face, an edge and a vertex case.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { hashOf, openApp, pageErrors, settledScene, value } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // Embedding: the app (127.0.0.1) in an iframe of a course page on another origin (localhost,
 // the other test port), driven by the postMessage API through the example page in the repo.
-import { expect, test, type Frame, type Page } from "@playwright/test";
+import { expect, test, type Frame, type Page } from "./test";
 import { SUBPATH_URL } from "../../playwright.config";
 import { cramer, expectClose, openApp, pageErrors, type Scene } from "./app";
 

@@ -1,5 +1,5 @@
 // Exercise mode: predict, then check. The answer is hidden until the student commits.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // The ray fan (mode=fan): N rays solved in one numpy call, hits and misses coloured by the test
 // that failed, a legend in words, N adjustable, interactive while dragging at N = 10,000.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { currentScene, openApp, pageErrors, type Scene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // Faults: the worker dies (terminated from the test), Pyodide or numpy fails to load, and a
 // storm of pointer events. The page must recover by itself and never show a stale answer.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene, type Scene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // 300 malformed hashes, generated from a fixed seed: the page never blanks, never raises an
 // uncaught error, and no string from the hash ever becomes markup.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { openApp, pageErrors, prng } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,5 +1,5 @@
 // The cases gallery: every named scene opens with one click (and as a permalink) and shows its verdict.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import cases from "../../web/src/cases/cases.json" with { type: "json" };
 import { openApp, pageErrors, settledScene } from "./app";
 

@@ -1,5 +1,5 @@
 // The URL hash: bad links fall back to defaults with a notice; the page follows hash changes.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { hashOf, numbers, openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

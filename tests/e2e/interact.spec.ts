@@ -1,5 +1,5 @@
 // Real input: pointer drags in the 3D view, the keyboard, typed coordinates.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { currentScene, expectPythonMatches, numbers, openApp, pageErrors, settledScene, type Vec3 } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,7 +1,7 @@
 // Keeping a drag cheap without losing what the page says: the equations follow the drag by
 // rewriting their numbers in place, "updating…" appears only when Python's answer is really
 // late, and a software renderer draws coarser only while something moves.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { currentScene, openApp, pageErrors, settledScene, value } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,7 +1,7 @@
 // Offline: after one visit the service worker has precached the build, Pyodide and numpy; with
 // the network off a reload still reaches "Python ready" and solves. Needs the real service
 // worker, which the other specs block.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { expectPythonMatches, openApp, pageErrors } from "./app";
 
 test.use({ serviceWorkers: "allow" });

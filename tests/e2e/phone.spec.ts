@@ -1,6 +1,6 @@
 // A phone (390×844 and landscape): one finger drags a handle or orbits, two fingers zoom, and the
 // page fits the width. Touch goes through CDP's Input.dispatchTouchEvent, as a real finger would.
-import { expect, test, type CDPSession, type Page } from "@playwright/test";
+import { expect, test, type CDPSession, type Page } from "./test";
 import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,11 +1,11 @@
 // Presenter mode by keyboard alone: P toggles it, F goes fullscreen, Tab reaches every control.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 test.use({ viewport: { width: 1920, height: 1080 } });
 
-const html = (page: import("@playwright/test").Page) => page.locator("html");
+const html = (page: import("./test").Page) => page.locator("html");
 
 test("P turns presenter mode on and off: editing chrome hidden, large type, high contrast, in the hash", async ({
   page,

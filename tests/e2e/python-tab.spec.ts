@@ -1,6 +1,6 @@
 // The live Python source: the shipped files in a real editor; an edit changes the answer, a
 // broken one shows a traceback and the page keeps working, an endless loop is stopped.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { readFileSync, readdirSync } from "node:fs";
 import { openApp, pageErrors, settledScene } from "./app";
 

@@ -2,16 +2,16 @@
 // "Save image" downloads a PNG of the view with the numbers.
 import { execFileSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { currentScene, hashOf, numbers, openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 test.use({ permissions: ["clipboard-read", "clipboard-write"] });
 
-const clipboard = (page: import("@playwright/test").Page) => page.evaluate(() => navigator.clipboard.readText());
+const clipboard = (page: import("./test").Page) => page.evaluate(() => navigator.clipboard.readText());
 const SCENE = { v1: [1, -0.5, 0.25], v2: [3, 0.5, 0], v3: [0.5, 2.5, 0.75], P: [1.2, 0.7, 2.5], r: [0.05, 0.2, -1] };
 
-test("Copy link gives a link that reopens the same scene, mode and step", async ({ page, browser }) => {
+test("Copy link gives a link that reopens the same scene, mode and step", async ({ page }) => {
   await openApp(page, hashOf(SCENE as never) + "&mode=distance&step=11"); // a distance step: a step brings its own mode
   await page.getByTestId("handle-P").focus();
   await page.keyboard.press("ArrowRight"); // a change made on the page, not in the link
@@ -23,7 +23,7 @@ test("Copy link gives a link that reopens the same scene, mode and step", async 
   expect(link).toContain("mode=distance");
   expect(link).toContain("step=11");
 
-  const other = await browser.newPage();
+  const other = await page.context().newPage(); // a fresh page of the same context: the hooks are on
   await other.goto(link);
   await expect(other.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
   expect(await currentScene(other)).toEqual(scene);

@@ -1,6 +1,6 @@
 // Start-up from the memory snapshot (scripts/make-snapshot.mjs, public/pyodide/snapshot.bin),
 // and the normal start when that file is missing, damaged or made by another runtime build.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { expectPythonMatches, openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

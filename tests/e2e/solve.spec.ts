@@ -1,5 +1,5 @@
 // The page shows Python's answers: permalinks, boundary cases and explanations.
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { expectPythonMatches, hashOf, numbers, openApp, pageErrors, settledScene, value } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // The build is a static site: relative URLs only, served under any sub-path, nothing fetched
 // from another host (a lecture hall without internet must work).
-import { expect, test } from "@playwright/test";
+import { expect, test } from "./test";
 import { SUBPATH_URL } from "../../playwright.config";
 import { numbers, settledScene } from "./app";
 

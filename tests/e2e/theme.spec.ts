@@ -1,6 +1,6 @@
 // Themes: the Theme button cycles auto → light → dark; the panels, the TeX inside them and the 3D
 // view all take the theme's colours (state/palette.ts), and the choice is kept in the link.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

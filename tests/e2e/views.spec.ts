@@ -1,5 +1,5 @@
 // The face-on camera and the (u, v) inset: one thing seen two ways.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene, value, type Vec3 } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // The guided walkthrough: keys and buttons step through the lecture, the hash follows, the
 // equations carry Python's live numbers.
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Page } from "./test";
 import { openApp, pageErrors, settledScene, value } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));

@@ -1,6 +1,6 @@
 // A stand-in for the solver's Web Worker: records what the client sent; a test answers by hand.
 import type { FromWorker, ToWorker, WorkerLike } from "../../web/src/solver/protocol";
-import { DEFAULT_SCENE, moveHandle, type Scene } from "../../web/src/state/scene";
+import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
 
 export class FakeWorker implements WorkerLike {
   sent: ToWorker[] = [];
@@ -29,4 +29,4 @@ export class FakeWorker implements WorkerLike {
 }
 
 /** A scene that differs from the default by P's x, so tests can tell scenes apart. */
-export const at = (x: number): Scene => moveHandle(DEFAULT_SCENE, "P", [x, 0, 1]);
+export const at = (x: number): Scene => ({ ...DEFAULT_SCENE, P: [x, 0, 1] });

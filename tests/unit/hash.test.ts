@@ -55,9 +55,10 @@ describe("parseHash", () => {
     expect(parsed.problems[0]!.length).toBeLessThan(200);
   });
 
-  it("keeps keys it does not own, after the scene and settings", () => {
-    const parsed = parseHash("#P=1,1,1&future=x%26y&step=3&mode=distance");
-    expect(parsed.extra).toEqual(new Map([["future", "x&y"]]));
-    expect(toHash(parsed.scene, parsed.settings, parsed.extra)).toMatch(/&mode=distance&step=3&future=x%26y$/);
+  it("names keys it does not own and leaves them out of the links it writes", () => {
+    const parsed = parseHash(`#P=1,1,1&future=x%26y&step=3&mode=distance&${"j".repeat(100)}=1`);
+    expect(parsed.unknownKeys).toEqual(["future", "j".repeat(100)]);
+    expect(parsed.problems.at(-1)).toMatch(/“future”, “j+…” are not a key of this lab's links; dropped\./);
+    expect(toHash(parsed.scene, parsed.settings)).toMatch(/&mode=distance&step=3$/);
   });
 });

@@ -1,5 +1,6 @@
 import { afterEach, describe, expect, it, vi } from "vitest";
-import { createStore } from "../../web/src/state/store";
+import { createApp } from "../../web/src/state/actions";
+import { DEFAULT_SETTINGS } from "../../web/src/state/settings";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
 import { hookJson, hookNumber } from "../../web/src/panels/hooks";
 import { engineView } from "../../web/src/panels/engine-text";
@@ -72,13 +73,13 @@ describe("createGate", () => {
 
   it("renders at once, or at most once per interval while dragging, and flushes on release", () => {
     vi.useFakeTimers();
-    const store = createStore(DEFAULT_SCENE);
+    const { store, actions } = createApp({ scene: DEFAULT_SCENE, settings: DEFAULT_SETTINGS, problems: [] });
     const render = vi.fn();
     const gate = createGate(store, render, 50);
     gate.request();
     expect(render).toHaveBeenCalledTimes(1);
 
-    store.dragging.value = "v1";
+    actions.startDrag("v1");
     gate.request(); // too soon after the last render: waits
     gate.request();
     expect(render).toHaveBeenCalledTimes(1);
@@ -87,7 +88,7 @@ describe("createGate", () => {
 
     gate.request();
     expect(render).toHaveBeenCalledTimes(2);
-    store.dragging.value = null; // letting go renders the pending answer immediately
+    actions.endDrag(); // letting go renders the pending answer immediately
     expect(render).toHaveBeenCalledTimes(3);
     vi.advanceTimersByTime(100);
     expect(render).toHaveBeenCalledTimes(3);

@@ -1,7 +1,14 @@
 import { describe, expect, it } from "vitest";
 import { parseHash, toHash } from "../../web/src/state/hash";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
-import { DEFAULT_SETTINGS, parseSettings, settingsToParams, type Settings } from "../../web/src/state/settings";
+import {
+  DEFAULT_SETTINGS,
+  lessonKeysEnabled,
+  NO_PARENT,
+  parseSettings,
+  settingsToParams,
+  type Settings,
+} from "../../web/src/state/settings";
 
 const parse = (hash: string) => parseHash(hash);
 
@@ -44,8 +51,6 @@ describe("settings in the hash", () => {
     ["step=2.5", "step “2.5” is not a whole number"],
     ["present=yes", "present “yes” is not 1 or 0"],
     ["lock=v1,Q", "lock “v1,Q” is not a list of v1, v2, v3, P, r"],
-    ["origin=javascript:alert(1)", "origin “javascript:alert(1)” is not an http(s) origin"],
-    ["origin=nope", "origin “nope” is not an origin such as"],
     ["preset=<script>", "preset “<script>” is not a case name"],
     ["rays=1e9", "rays “1e9” is not a whole number from 1 to 100000"],
     ["theme=blue", "theme “blue” is not one of light, dark"],
@@ -54,6 +59,33 @@ describe("settings in the hash", () => {
     expect(settings).toEqual(DEFAULT_SETTINGS);
     expect(problems).toHaveLength(1);
     expect(problems[0]).toContain(message);
+  });
+
+  it.each(["origin=javascript:alert(1)", "origin=nope", "origin=localhost:8794", "origin=ftp://x.org"])(
+    "fails closed on %s: no parent is heard, and a notice says so",
+    (param) => {
+      const { settings, problems } = parseSettings(new Map([param.split(/=(.*)/s).slice(0, 2) as [string, string]]));
+      expect(settings).toEqual({ ...DEFAULT_SETTINGS, origin: NO_PARENT });
+      expect(problems).toHaveLength(1);
+      expect(problems[0]).toMatch(
+        /is not an origin such as https:\/\/lms\.example\.edu; no embedding page will be heard/,
+      );
+    },
+  );
+
+  it("shows the default panels with a notice when panels= names none of them", () => {
+    expect(parseSettings(new Map([["panels", "bogus,,x"]]))).toMatchObject({
+      settings: { panels: null },
+      problems: [expect.stringMatching(/^panels “bogus,,x” names no panel/)],
+    });
+    expect(parseSettings(new Map([["panels", "verdict,nope"]])).settings.panels).toBeNull();
+    expect(parseSettings(new Map([["panels", "verdict,equation"]])).settings.panels).toEqual(["verdict", "equation"]);
+  });
+
+  it("keeps lesson keys to embedded pages that show the lesson", () => {
+    expect(lessonKeysEnabled(DEFAULT_SETTINGS)).toBe(true);
+    expect(lessonKeysEnabled({ embed: true, panels: null })).toBe(false);
+    expect(lessonKeysEnabled({ embed: true, panels: ["verdict", "tabs"] })).toBe(true);
   });
 
   it("a bad setting does not spoil a good scene", () => {

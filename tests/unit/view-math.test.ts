@@ -6,8 +6,7 @@ import {
   cross,
   fitDistance,
   normalDisplayLength,
-  roundTo,
-  snappedMove,
+  draggedValue,
   snapStep,
   worldPerPixel,
 } from "../../web/src/view/math";
@@ -55,32 +54,18 @@ describe("normal for display", () => {
 });
 
 describe("snapping a drag", () => {
-  it("rounds to the step without float noise", () => {
-    expect(roundTo(0.1 + 0.2)).toBe(0.3);
-    expect(roundTo(-0.0001)).toBe(0);
-    expect(roundTo(1.23456, 0.01)).toBe(1.23);
+  it("rounds to a decade below a pixel, at any scale", () => {
     expect(snapStep(0.0047)).toBe(0.001);
     expect(snapStep(0.05)).toBe(0.01);
+    expect(snapStep(3e-13)).toBeCloseTo(1e-13, 25);
     expect(snapStep(Number.NaN)).toBe(0.001);
   });
   it("rounds the moved value and keeps unchanged coordinates exact", () => {
     const scene = { ...DEFAULT_SCENE, v1: [0.12345, 0, 0] as const };
-    const next = snappedMove(scene, "v1", [0.12345, 0.40004, -0.2], 0.001);
-    expect(next.v1).toEqual([0.12345, 0.4, -0.2]);
-    expect(next.v2).toBe(scene.v2);
+    expect(draggedValue(scene, "v1", [0.12345, 0.40004, -0.2], 0.001)).toEqual([0.12345, 0.4, -0.2]);
   });
-  it("moving the tip rounds the direction r, not the tip, and P stays", () => {
-    const next = snappedMove(DEFAULT_SCENE, "r", [0.7, 0.6, 0.5], 0.001);
-    expect(next.r).toEqual([0.2, 0.1, -1]);
-    expect(next.P).toBe(DEFAULT_SCENE.P);
-  });
-  it("refuses r = 0, also after rounding", () => {
-    expect(snappedMove(DEFAULT_SCENE, "r", [0.5, 0.5, 1.5], 0.001)).toBe(DEFAULT_SCENE);
-    expect(snappedMove(DEFAULT_SCENE, "r", [0.5001, 0.5, 1.5], 0.001)).toBe(DEFAULT_SCENE);
-  });
-  it("moving P carries the ray along", () => {
-    const next = snappedMove(DEFAULT_SCENE, "P", [1, 1, 2], 0.001);
-    expect(next.P).toEqual([1, 1, 2]);
-    expect(next.r).toBe(DEFAULT_SCENE.r);
+  it("moving the tip gives the direction r, rounded, not the tip", () => {
+    expect(draggedValue(DEFAULT_SCENE, "r", [0.7, 0.6, 0.5], 0.001)).toEqual([0.2, 0.1, -1]);
+    expect(draggedValue(DEFAULT_SCENE, "r", [0.5001, 0.5, 1.5], 0.001)).toEqual([0, 0, 0]); // refused by the actions
   });
 });

@@ -1,8 +1,9 @@
-// Wiring only: one store, and the modules that read or write it.
+// Wiring only: one app (store + actions), and the modules that read the store and call actions.
 import "./style.css";
-import { createStore } from "./state/store";
+import { createApp } from "./state/actions";
 import { parseHash } from "./state/hash";
 import { connectSolver } from "./solver";
+import type { SolverClient } from "./solver/client";
 import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
 import { mountNotices } from "./panels/notices";
@@ -13,7 +14,7 @@ import { mountTheme } from "./theme";
 import { registerPresenterKeys } from "./present/presenter";
 import { registerOffline } from "./offline/register";
 import { keepScrollersFocusable } from "./a11y/scrollers";
-import { trackLate } from "./state/late";
+import { hooksWanted, installHooks, type Hooks } from "./debug/hooks";
 
 // For public/startup-check.js: the module runs (it warns when a sandbox refuses it).
 document.documentElement.setAttribute("data-app-started", "");
@@ -21,63 +22,63 @@ document.documentElement.setAttribute("data-app-started", "");
 // ?embed=1 (and any other setting) in the query counts as if it were in the hash.
 const merged = mergeQueryIntoHash(location.search, location.hash);
 if (merged !== location.hash) history.replaceState(history.state, "", merged);
-const initial = parseHash(location.hash);
-const store = createStore(initial.scene, initial.settings);
-store.notices.value = initial.problems;
-trackLate(store);
+const app = createApp(parseHash(location.hash));
+const { store, actions } = app;
 const byId = (id: string) => document.getElementById(id)!;
+let solver: SolverClient | null = null;
+const hooks: Hooks | null = hooksWanted() ? installHooks(app, () => solver) : null;
 const theme = mountTheme(store);
 mountPanelChoice(store);
 
 // Python first: the worker starts before three.js and KaTeX (separate chunks) are even
 // downloaded, so the runtime loads while the rest of the page is parsed.
-const solver = connectSolver(store);
+solver = connectSolver(store, actions, hooks ? { onWorker: hooks.onWorker, memoryHook: true } : {});
 const viewChunk = import("./view");
 const panelsChunk = import("./panels");
 const lessonChunk = import("./lesson");
 const toolbarChunk = import("./share/toolbar");
-mountCoordinates(byId("handles-panel"), store);
-mountNotices(byId("notices"), store);
-syncHash(store);
-registerPresenterKeys(store);
-const embed = connectBridge(store);
+mountCoordinates(byId("handles-panel"), store, actions);
+mountNotices(byId("notices"), store, actions);
+syncHash(store, actions);
+registerPresenterKeys(store, actions);
+const embed = connectBridge(store, actions);
 registerOffline(byId("update"));
 keepScrollersFocusable(store);
 
 // Then the view: the scene is draggable while Python is still loading.
 const { mountView } = await viewChunk;
-const view = mountView(byId("stage"), store, { look: theme.look });
-// Test and debugging hook: the store (read-only use), the view's projection, the solver client,
-// the embedding bridge's message counts; KaTeX's work counts, the Python tab's files and a
-// benchmark baseline follow.
-const hook: Record<string, unknown> = { store, view, solver, embed };
-Object.assign(window, { __raytri: hook });
+const view = mountView(byId("stage"), store, actions, { look: theme.look });
+hooks?.add({ view, embed });
 
-const { mountPanels, texStats } = await panelsChunk;
-hook.tex = texStats;
+const { mountPanels } = await panelsChunk;
 mountPanels(
-  store,
   {
     engine: byId("engine"),
     verdict: byId("verdict-panel"),
     equation: byId("equation-panel"),
     solution: byId("solution-panel"),
   },
-  { onRetry: () => solver.restart() },
+  store,
+  { onRetry: () => solver?.restart() },
 );
 const { mountLesson } = await lessonChunk;
-const lesson = mountLesson(store, view, solver, {
-  tabs: byId("lesson-tabs"),
-  walkthrough: byId("walkthrough-panel"),
-  gallery: byId("gallery-panel"),
-  python: byId("python-panel"),
-  exercise: byId("exercise-panel"),
-  uvInset: byId("uv-panel"),
-  distance: byId("distance-panel"),
-  modeSwitch: byId("mode-switch"),
-  stage: byId("stage"),
-});
-hook.python = lesson.python;
+const lesson = mountLesson(
+  {
+    tabs: byId("lesson-tabs"),
+    walkthrough: byId("walkthrough-panel"),
+    gallery: byId("gallery-panel"),
+    python: byId("python-panel"),
+    exercise: byId("exercise-panel"),
+    uvInset: byId("uv-panel"),
+    distance: byId("distance-panel"),
+    modeSwitch: byId("mode-switch"),
+    stage: byId("stage"),
+  },
+  store,
+  actions,
+  view,
+  solver,
+);
+hooks?.add({ python: lesson.python });
 const { mountToolbar } = await toolbarChunk;
-mountToolbar(byId("toolbar"), store, view);
-void import("./solver/js-baseline").then(({ threeRaysPerSecond }) => (hook.bench = { threeRaysPerSecond }));
+mountToolbar(byId("toolbar"), store, actions, view);

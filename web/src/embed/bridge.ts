@@ -4,8 +4,10 @@
 // it any parent is heard and results go to "*" (they are not secret). Nothing received is ever
 // evaluated: a message is data, validated by messages.ts; a bad one is counted, never thrown.
 import { effect } from "@preact/signals-core";
+import type { Actions } from "../state/actions";
 import type { Result } from "../state/result";
 import { sameScene } from "../state/scene";
+import { NO_PARENT } from "../state/settings";
 import type { Store } from "../state/store";
 import { parseInbound, resultMessage, type Outbound } from "./messages";
 
@@ -23,13 +25,15 @@ export interface Bridge {
   dispose(): void;
 }
 
-export function connectBridge(store: Store, win: Window = window): Bridge | null {
+export function connectBridge(store: Store, actions: Actions, win: Window = window): Bridge | null {
   if (win.parent === win) return null; // not in a frame: nobody to talk to
   const parent = win.parent;
   const counts: BridgeCounts = { accepted: 0, rejected: 0, ignored: 0 };
   const post = (message: Outbound) => {
+    const origin = store.settings.peek().origin;
+    if (origin === NO_PARENT) return; // origin=… could not be read: nobody is posted to
     try {
-      parent.postMessage(message, store.settings.peek().origin ?? "*");
+      parent.postMessage(message, origin ?? "*");
     } catch {
       // a structured-clone or origin error must not break the app
     }
@@ -44,7 +48,7 @@ export function connectBridge(store: Store, win: Window = window): Bridge | null
 
   const onMessage = (event: MessageEvent) => {
     const origin = store.settings.peek().origin;
-    if (event.source !== parent || (origin !== null && event.origin !== origin)) {
+    if (event.source !== parent || origin === NO_PARENT || (origin !== null && event.origin !== origin)) {
       counts.ignored++;
       return;
     }
@@ -59,7 +63,7 @@ export function connectBridge(store: Store, win: Window = window): Bridge | null
     const next = { ...store.scene.peek(), ...parsed.message.scene };
     // The same scene gives no new answer: answer with the current one.
     if (sameScene(next, store.scene.peek())) postResult(store.result.peek());
-    else store.scene.value = next;
+    else actions.setScene(parsed.message.scene, "page"); // the page chose the locks: it may move them
   };
   win.addEventListener("message", onMessage);
 

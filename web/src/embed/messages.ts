@@ -1,7 +1,7 @@
 // The postMessage API's messages (README, "Embedding it"): objects whose `type` begins with
 // "raytri:". Inbound ones are validated here with the hash's rules; pure, so it is unit-tested.
 import type { ClosestPoint, Intersection, Result } from "../state/result";
-import { HANDLE_NAMES, isFiniteVec3, type HandleName, type Scene, type Vec3 } from "../state/scene";
+import { checkScenePatch, type HandleName, type Scene, type Vec3 } from "../state/scene";
 
 export const PREFIX = "raytri:";
 
@@ -32,20 +32,9 @@ export function parseInbound(data: unknown): Parsed {
   const bad = (reason: string): Parsed => ({ ignored: "bad", reason });
   if (type === "raytri:get") return { message: { type } };
   if (type !== "raytri:set") return bad(`unknown type ${type.slice(0, 40)}`);
-  const scene = (data as { scene?: unknown }).scene;
-  if (typeof scene !== "object" || scene === null || Array.isArray(scene)) return bad("scene is not an object");
-  const keys = Object.keys(scene);
-  if (keys.length === 0) return bad("scene is empty");
-  const partial: Partial<Record<HandleName, Vec3>> = {};
-  for (const key of keys) {
-    if (!(HANDLE_NAMES as readonly string[]).includes(key))
-      return bad(`${key.slice(0, 20)} is not one of v1 v2 v3 P r`);
-    const value: unknown = (scene as Record<string, unknown>)[key];
-    if (!isFiniteVec3(value)) return bad(`${key} is not 3 finite numbers`);
-    partial[key as HandleName] = [value[0], value[1], value[2]];
-  }
-  if (partial.r && partial.r.every((x) => x === 0)) return bad("r = (0, 0, 0) is no direction");
-  return { message: { type, scene: partial } };
+  // The scene's own rule (state/scene.ts), as for a link, a typed number or a case.
+  const scene = checkScenePatch((data as { scene?: unknown }).scene);
+  return typeof scene === "string" ? bad(scene) : { message: { type, scene } };
 }
 
 /** The raytri:result message for one of Python's answers. */

@@ -2,15 +2,10 @@
 // without a choice shows the results only. A generated stylesheet, so panels added later
 // (the walkthrough's, say) follow the same rule.
 import { effect } from "@preact/signals-core";
-import type { Settings } from "../state/settings";
+import { shownPanels } from "../state/settings";
 import type { Store } from "../state/store";
 
-export const EMBED_DEFAULT_PANELS = ["verdict", "solution"] as const;
-
-/** The panel names to show, or null for all of them. */
-export function shownPanels(settings: Pick<Settings, "embed" | "panels">): readonly string[] | null {
-  return settings.panels ?? (settings.embed ? EMBED_DEFAULT_PANELS : null);
-}
+export { EMBED_DEFAULT_PANELS, shownPanels } from "../state/settings";
 
 /** CSS hiding every [data-panel] not in `names` (names are validated: letters, digits, dashes). */
 export function panelCss(names: readonly string[] | null): string {

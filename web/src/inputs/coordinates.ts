@@ -3,10 +3,11 @@
 // scene keeps its last good value.
 import { effect } from "@preact/signals-core";
 import { exactNumber, formatVec } from "../state/format";
-import { HANDLE_NAMES, handlePosition, moveHandle, type HandleName, type Vec3 } from "../state/scene";
+import type { Actions } from "../state/actions";
+import { HANDLE_NAMES, numberFromText, type HandleName } from "../state/scene";
 import type { Store } from "../state/store";
 import { isLocked } from "../state/lock";
-import { KEY_HELP, keyOffset, nudge } from "./keys";
+import { KEY_HELP, nudge } from "./keys";
 import "./coordinates.css";
 
 const LABELS: Record<HandleName, string> = {
@@ -25,7 +26,7 @@ function el<K extends keyof HTMLElementTagNameMap>(
   return Object.assign(document.createElement(tag), props);
 }
 
-export function mountCoordinates(container: HTMLElement, store: Store): () => void {
+export function mountCoordinates(container: HTMLElement, store: Store, actions: Actions): () => void {
   const heading = el("h2", { textContent: "Coordinates" });
   const help = el("p", { className: "coords-help", id: "coords-help", textContent: `Focus a name: ${KEY_HELP}.` });
   const error = el("p", { className: "coords-error", hidden: true });
@@ -45,13 +46,13 @@ export function mountCoordinates(container: HTMLElement, store: Store): () => vo
     button.dataset.testid = `handle-${name}`;
     button.setAttribute("aria-describedby", "coords-help");
     button.addEventListener("keydown", (event) => {
-      const offset = keyOffset(event);
-      if (!offset) return;
+      const scene = store.scene.peek();
+      // Keys move what is drawn: for r that is the ray's tip, so r changes by the same step.
+      const next = nudge(scene, scene[name], event);
+      if (next === null) return;
       event.preventDefault();
-      if (isLocked(store.settings.value, name)) return;
-      const scene = store.scene.value;
-      // Keys move what is drawn: for r that is the ray's tip, like a drag does.
-      store.scene.value = moveHandle(scene, name, nudge(handlePosition(scene, name), offset));
+      if (typeof next === "string") actions.notify(`${name}: ${next}.`);
+      else actions.setHandle(name, next);
     });
     th.append(button);
     row.append(th);
@@ -62,26 +63,24 @@ export function mountCoordinates(container: HTMLElement, store: Store): () => vo
       input.setAttribute("aria-label", `${name} ${axis}`);
       input.dataset.testid = `input-${name}-${axis}`;
       const commit = () => {
-        const value = input.value.trim() === "" ? NaN : Number(input.value);
-        const current = store.scene.value[name];
-        if (isLocked(store.settings.value, name)) return;
-        if (!Number.isFinite(value)) {
-          input.setAttribute("aria-invalid", "true");
-          showError(
-            `${name} ${axis}: “${input.value.slice(0, 40)}” is not a finite number; kept ${exactNumber(current[i]!)}.`,
-          );
+        const current = store.scene.peek()[name];
+        if (input.value === exactNumber(current[i]!)) return;
+        const next = [...current];
+        next[i] = numberFromText(input.value);
+        // The actions check the number and the lock, once, as for every other input.
+        const outcome = actions.setHandle(name, next, "user", false);
+        if (outcome.ok) {
+          input.removeAttribute("aria-invalid");
+          showError("");
           return;
         }
-        const next = [...current] as [number, number, number];
-        next[i] = value;
-        if (name === "r" && next.every((x) => x === 0)) {
-          input.setAttribute("aria-invalid", "true");
-          showError("r = (0, 0, 0) is no direction; kept the previous r.");
-          return;
-        }
-        input.removeAttribute("aria-invalid");
-        showError("");
-        store.scene.value = { ...store.scene.value, [name]: next as Vec3 };
+        input.setAttribute("aria-invalid", "true");
+        const kept = `kept ${exactNumber(current[i]!)}`;
+        showError(
+          Number.isFinite(next[i])
+            ? `${name} ${axis}: ${outcome.reason} (${kept})`
+            : `${name} ${axis}: “${input.value.slice(0, 40)}” is not a finite number; ${kept}.`,
+        );
       };
       input.addEventListener("change", commit);
       // The refused text stays while the user may fix it; leaving the box shows the kept value.

@@ -1,6 +1,7 @@
 // Keeps the URL hash and the Scene + Settings in step: a pasted link or back/forward sets them;
 // a change is written back (debounced, and not mid-drag, so history is not flooded).
-import { batch, effect } from "@preact/signals-core";
+import { effect } from "@preact/signals-core";
+import type { Actions } from "../state/actions";
 import { parseHash, toHash } from "../state/hash";
 import { sameScene } from "../state/scene";
 import { sameSettings } from "../state/settings";
@@ -8,17 +9,10 @@ import type { Store } from "../state/store";
 
 const WRITE_DELAY_MS = 250;
 
-export function syncHash(store: Store): () => void {
+export function syncHash(store: Store, actions: Actions): () => void {
   let timer: ReturnType<typeof setTimeout> | undefined;
 
-  const onHashChange = () => {
-    const parsed = parseHash(location.hash);
-    batch(() => {
-      store.notices.value = parsed.problems;
-      if (!sameScene(parsed.scene, store.scene.value)) store.scene.value = parsed.scene;
-      if (!sameSettings(parsed.settings, store.settings.value)) store.settings.value = parsed.settings;
-    });
-  };
+  const onHashChange = () => actions.applyLink(parseHash(location.hash));
   window.addEventListener("hashchange", onHashChange);
 
   const stopEffect = effect(() => {
@@ -28,9 +22,16 @@ export function syncHash(store: Store): () => void {
     clearTimeout(timer);
     timer = setTimeout(() => {
       const current = parseHash(location.hash);
-      // A link stays as typed (bad values too, so the notice can quote them) until something moves.
-      if (sameScene(current.scene, scene) && sameSettings(current.settings, settings)) return;
-      history.replaceState(history.state, "", toHash(scene, settings, current.extra));
+      const written = toHash(scene, settings);
+      // A link stays as typed (bad values too, so the notice can quote them) until something
+      // moves; unknown keys are dropped as soon as the page writes the link.
+      if (
+        current.unknownKeys.length === 0 &&
+        sameScene(current.scene, scene) &&
+        sameSettings(current.settings, settings)
+      )
+        return;
+      if (location.hash !== written) history.replaceState(history.state, "", written);
     }, WRITE_DELAY_MS);
   });
 

@@ -1,27 +1,42 @@
-// Keyboard moves of a focused handle: pure, so the key map is unit-tested.
-import type { Vec3 } from "../state/scene";
+// Keyboard moves of a focused handle: pure, so the key map is unit-tested. Steps follow the
+// scene's size (state/precision.ts): 0.1 in the default scene, 1e-7 in a 2e-6 scene.
+import { addStep, keyStep } from "../state/precision";
+import type { Scene, Vec3 } from "../state/scene";
 
-export const KEY_HELP = "Arrow keys move x and y · Alt+↑/↓ moves z (depth) · Shift: steps of 1 instead of 0.1";
+export const KEY_HELP = "Arrow keys move x and y · Alt+↑/↓ moves z (depth) · Shift: steps 10× larger";
 
-/** The offset a key press applies to a focused handle, or null for keys it does not use. */
-export function keyOffset(event: Pick<KeyboardEvent, "key" | "shiftKey" | "altKey">): Vec3 | null {
-  const step = event.shiftKey ? 1 : 0.1;
+/** The axis and direction a key moves a focused handle along, or null for keys it does not use. */
+export function keyMove(event: Pick<KeyboardEvent, "key" | "altKey">): { axis: 0 | 1 | 2; sign: 1 | -1 } | null {
   switch (event.key) {
     case "ArrowLeft":
-      return [-step, 0, 0];
+      return { axis: 0, sign: -1 };
     case "ArrowRight":
-      return [step, 0, 0];
+      return { axis: 0, sign: 1 };
     case "ArrowUp":
-      return event.altKey ? [0, 0, step] : [0, step, 0];
+      return { axis: event.altKey ? 2 : 1, sign: 1 };
     case "ArrowDown":
-      return event.altKey ? [0, 0, -step] : [0, -step, 0];
+      return { axis: event.altKey ? 2 : 1, sign: -1 };
     default:
       return null;
   }
 }
 
-/** Adds an offset, rounding away float dust so 0.1 + 0.2 shows as 0.3 after two key presses. */
-export function nudge(position: Vec3, offset: Vec3): Vec3 {
-  const round = (x: number) => Math.round(x * 1e9) / 1e9;
-  return [round(position[0] + offset[0]), round(position[1] + offset[1]), round(position[2] + offset[2])];
+/**
+ * The handle's value after one key step, touching only the moved coordinate; or the reason the
+ * step cannot be taken (too small for a coordinate that large).
+ */
+export function nudge(
+  scene: Scene,
+  value: Vec3,
+  event: Pick<KeyboardEvent, "key" | "altKey" | "shiftKey">,
+): Vec3 | string | null {
+  const move = keyMove(event);
+  if (!move) return null;
+  const step = keyStep(scene, event.shiftKey) * move.sign;
+  const x = value[move.axis]!;
+  const moved = addStep(x, step);
+  if (moved === null) return `a step of ${Math.abs(step)} cannot change ${"xyz"[move.axis]} = ${x} in double precision`;
+  const next = [...value] as [number, number, number];
+  next[move.axis] = moved;
+  return next;
 }

@@ -1,5 +1,6 @@
-// Page-wide keyboard shortcuts (walkthrough steps, presenter mode, …) in one place, so every
-// feature registers its keys here and none of them fights a text box or a focused handle.
+// Page-wide keyboard shortcuts (walkthrough steps, presenter mode, the drag's axis keys, …) in
+// one place, so every feature registers its keys here and none of them fights a text box or a
+// focused handle.
 
 export interface Shortcut {
   /** KeyboardEvent.key values, e.g. ["ArrowRight", "PageDown"]. Letters match either case. */
@@ -7,6 +8,12 @@ export interface Shortcut {
   /** What it does, for the keyboard help. */
   description: string;
   run: (event: KeyboardEvent) => void;
+  /** Only while this holds (e.g. during a drag); such shortcuts come before the others. */
+  when?: () => boolean;
+  /** "any": also with Shift, Alt, Ctrl or Meta held (the drag's keys); default: none of them. */
+  modifiers?: "any";
+  /** Also run on key release (a modifier let go during a drag). */
+  keyup?: boolean;
 }
 
 const shortcuts: Shortcut[] = [];
@@ -21,11 +28,17 @@ function ownsKey(target: EventTarget | null, key: string): boolean {
 const matches = (shortcut: Shortcut, event: KeyboardEvent) =>
   shortcut.keys.some((key) => (key.length === 1 ? key.toLowerCase() === event.key.toLowerCase() : key === event.key));
 
-function onKeyDown(event: KeyboardEvent): void {
-  if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || ownsKey(event.target, event.key))
-    return;
-  const shortcut = shortcuts.find((s) => matches(s, event));
-  if (!shortcut) return;
+function find(event: KeyboardEvent): Shortcut | undefined {
+  const modified = event.ctrlKey || event.metaKey || event.altKey;
+  const usable = (s: Shortcut) =>
+    matches(s, event) && (event.type === "keydown" || s.keyup === true) && (!modified || s.modifiers === "any");
+  return shortcuts.find((s) => s.when?.() === true && usable(s)) ?? shortcuts.find((s) => !s.when && usable(s));
+}
+
+function onKey(event: KeyboardEvent): void {
+  if (event.defaultPrevented) return;
+  const shortcut = find(event);
+  if (!shortcut || (!shortcut.when && ownsKey(event.target, event.key))) return;
   event.preventDefault();
   shortcut.run(event);
 }
@@ -35,7 +48,8 @@ let listening = false;
 /** Adds a shortcut; returns a function that removes it. */
 export function addShortcut(shortcut: Shortcut): () => void {
   if (!listening) {
-    window.addEventListener("keydown", onKeyDown);
+    window.addEventListener("keydown", onKey);
+    window.addEventListener("keyup", onKey);
     listening = true;
   }
   shortcuts.push(shortcut);

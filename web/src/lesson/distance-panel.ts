@@ -18,7 +18,7 @@ const REGION_TEXT: Record<Region, string> = {
   v3: "the vertex v3",
 };
 
-export function mountDistancePanel(store: Store, root: HTMLElement): () => void {
+export function mountDistancePanel(root: HTMLElement, store: Store): () => void {
   const row = (label: string, testid: string) => {
     const value = h("dd", { "data-testid": testid, "data-value": "" });
     return { dt: h("dt", {}, ...mathText(label)), value };

@@ -1,15 +1,14 @@
 // "Predict, then check": a random scene with the verdict, the numbers and the crossing hidden;
 // the student says hit / miss / no single crossing (and, at the harder level, estimates u and v),
 // then Python's answer is revealed with the walkthrough step that explains it. A running score.
-import { batch, effect, signal } from "@preact/signals-core";
+import { effect, signal } from "@preact/signals-core";
+import type { Actions } from "../state/actions";
 import { formatNumber } from "../state/format";
 import type { Store } from "../state/store";
-import { sameScene } from "../state/scene";
 import { h, setText } from "../panels/dom";
 import type { ViewHandle } from "../view";
 import { STEPS } from "./steps";
 import { expectedGuess, explainingStep, pickScene, type Guess } from "./exercise-pick";
-import { goToStep } from "./walkthrough";
 
 const GUESSES: { guess: Guess; label: string }[] = [
   { guess: "hit", label: "Hits the triangle" },
@@ -31,7 +30,7 @@ export interface Exercise {
   dispose(): void;
 }
 
-export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle): Exercise {
+export function mountExercise(root: HTMLElement, store: Store, actions: Actions, view: ViewHandle): Exercise {
   const score = { right: 0, asked: 0 };
   const active = signal(false);
   const newScene = h("button", { type: "button", class: "ex-new", "data-testid": "exercise-new" }, "New scene");
@@ -72,12 +71,8 @@ export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle)
   let asking = false;
 
   function ask(): void {
-    const scene = pickScene();
-    batch(() => {
-      store.scene.value = scene;
-      store.settings.value = { ...store.settings.value, mode: "ray", step: null, preset: null };
-      active.value = true;
-    });
+    if (!actions.dealExercise(pickScene()).ok) return; // a page that locks handles: the notice says why
+    active.value = true;
     asking = true;
     view.showAnswer(false);
     reveal.hidden = true;
@@ -89,7 +84,7 @@ export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle)
 
   function answer(guess: Guess): void {
     const result = store.result.value;
-    if (!asking || !result?.ok || !sameScene(result.scene, store.scene.value)) return;
+    if (!asking || !result?.ok || !store.current.value) return;
     asking = false;
     const x = result.intersect;
     const expected = expectedGuess(x);
@@ -111,7 +106,7 @@ export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle)
     const link = h("button", { type: "button", class: "ex-step", "data-testid": "exercise-step" }, STEPS[step]!.title);
     link.addEventListener("click", () => {
       stop();
-      goToStep(store, step);
+      actions.goToStep(step);
     });
     reveal.dataset.expected = expected;
     reveal.dataset.right = String(right);

@@ -1,26 +1,20 @@
 // The cases gallery: one link per named scene (a permalink with the scene and preset=name).
 // A click sets the scene and the mode at once; the caption of the open case says what to notice.
-import { batch, effect } from "@preact/signals-core";
-import { CASES, caseHash, findCase, type Case } from "../cases/cases";
+import { effect } from "@preact/signals-core";
+import { CASES, caseHash, findCase } from "../cases/cases";
+import type { Actions } from "../state/actions";
 import { h, mathText, setText } from "../panels/dom";
 import { sameScene } from "../state/scene";
 import type { Store } from "../state/store";
 
-export function openCase(store: Store, c: Case): void {
-  batch(() => {
-    store.scene.value = c.scene;
-    store.settings.value = { ...store.settings.value, mode: c.mode, preset: c.name, step: null };
-  });
-}
-
-export function mountGallery(store: Store, root: HTMLElement): () => void {
+export function mountGallery(root: HTMLElement, store: Store, actions: Actions): () => void {
   const caption = h("p", { class: "gallery-caption", "data-testid": "case-caption" });
   const list = h("ul", { class: "gallery-list" });
   const links = CASES.map((c) => {
     const a = h("a", { href: caseHash(c), "data-testid": `case-${c.name}`, "data-case": c.name }, c.title);
     a.addEventListener("click", (event) => {
       event.preventDefault();
-      openCase(store, c);
+      actions.openCase(c);
     });
     list.append(h("li", {}, a));
     return a;

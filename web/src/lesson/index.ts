@@ -2,6 +2,7 @@
 // source, the exercise (in tabs), the (u, v) inset, distance mode and the face-on camera.
 import "./lesson.css";
 import type { SolverClient } from "../solver/client";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { mountFaceOn } from "./camera-tween";
@@ -34,21 +35,27 @@ export interface Lesson {
   dispose(): void;
 }
 
-export function mountLesson(store: Store, view: ViewHandle, solver: SolverClient, els: LessonElements): Lesson {
-  const python = mountPythonTab(store, solver, els.python);
-  const exercise = mountExercise(store, els.exercise, view);
+export function mountLesson(
+  els: LessonElements,
+  store: Store,
+  actions: Actions,
+  view: ViewHandle,
+  solver: SolverClient,
+): Lesson {
+  const python = mountPythonTab(els.python, store, solver);
+  const exercise = mountExercise(els.exercise, store, actions, view);
   const disposers = [
-    mountWalkthrough(store, els.walkthrough, view),
-    mountGallery(store, els.gallery),
+    mountWalkthrough(els.walkthrough, store, actions, view),
+    mountGallery(els.gallery, store, actions),
     () => python.dispose(),
     () => exercise.dispose(),
-    mountUvInset(store, els.uvInset),
-    mountDistancePanel(store, els.distance),
-    mountModeSwitch(store, els.modeSwitch),
-    mountFaceOn(store, view, els.stage),
+    mountUvInset(els.uvInset, store, actions),
+    mountDistancePanel(els.distance, store),
+    mountModeSwitch(els.modeSwitch, store, actions),
+    mountFaceOn(els.stage, store, view),
   ];
   disposers.push(
-    mountTabs(store, els.tabs, {
+    mountTabs(els.tabs, store, actions, {
       panels: { walkthrough: els.walkthrough, gallery: els.gallery, python: els.python, exercise: els.exercise },
       onOpen: (name) => name === "python" && python.open(),
       onClose: (name) => name === "exercise" && exercise.stop(),

@@ -2,6 +2,7 @@
 // Writes settings.mode (mode=distance in the hash); "fan" belongs to another feature.
 import { effect } from "@preact/signals-core";
 import { h } from "../panels/dom";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 
 const CHOICES = [
@@ -9,12 +10,10 @@ const CHOICES = [
   { mode: "distance", label: "Distance from P" },
 ] as const;
 
-export function mountModeSwitch(store: Store, root: HTMLElement): () => void {
+export function mountModeSwitch(root: HTMLElement, store: Store, actions: Actions): () => void {
   const buttons = CHOICES.map(({ mode, label }) => {
     const b = h("button", { type: "button", "data-testid": `mode-${mode}`, "data-mode": mode }, label);
-    b.addEventListener("click", () => {
-      if (store.settings.value.mode !== mode) store.settings.value = { ...store.settings.value, mode };
-    });
+    b.addEventListener("click", () => actions.setMode(mode));
     return b;
   });
   const group = h("div", { class: "mode-switch", role: "group", "aria-label": "What to compute" }, ...buttons);

@@ -194,4 +194,4 @@ function regionTex(region: string | null): string {
 }
 
 /** A step index clamped into the walkthrough. */
-export const clampStep = (n: number): number => Math.max(0, Math.min(STEPS.length - 1, Math.round(n)));
+export { clampStep } from "../state/steps";

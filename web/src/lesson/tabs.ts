@@ -3,8 +3,8 @@
 // set (step=N in the hash); the other tabs are page state.
 import { effect, signal } from "@preact/signals-core";
 import { h } from "../panels/dom";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
-import { goToStep } from "./walkthrough";
 
 export const TABS = [
   { name: "walkthrough", label: "Walkthrough" },
@@ -22,7 +22,7 @@ export interface TabsOptions {
   onClose?: (name: TabName) => void;
 }
 
-export function mountTabs(store: Store, root: HTMLElement, options: TabsOptions): () => void {
+export function mountTabs(root: HTMLElement, store: Store, actions: Actions, options: TabsOptions): () => void {
   const open = signal<TabName | null>(
     store.settings.value.step !== null ? "walkthrough" : store.settings.value.preset ? "gallery" : null,
   );
@@ -33,14 +33,13 @@ export function mountTabs(store: Store, root: HTMLElement, options: TabsOptions)
       label,
     );
     b.addEventListener("click", () => {
-      const settings = store.settings.value;
       if (open.value === name) {
         open.value = null;
-        if (name === "walkthrough") store.settings.value = { ...settings, step: null };
+        if (name === "walkthrough") actions.closeWalkthrough();
         return;
       }
-      if (name === "walkthrough") goToStep(store, 0);
-      else if (settings.step !== null) store.settings.value = { ...settings, step: null };
+      if (name === "walkthrough") actions.goToStep(0);
+      else actions.closeWalkthrough();
       open.value = name;
     });
     return b;

@@ -4,6 +4,8 @@
 import { effect } from "@preact/signals-core";
 import { COLORS } from "../state/palette";
 import { formatNumber } from "../state/format";
+import type { Actions } from "../state/actions";
+import { dragGrain } from "../state/precision";
 import type { Store } from "../state/store";
 import type { Vec3 } from "../state/scene";
 import { UV_MAX, UV_MIN, UV_SIZE, clampUv, moveAlongPlane, svgToUv, uvToSvg } from "./uv-math";
@@ -23,7 +25,7 @@ function el<K extends keyof SVGElementTagNameMap>(
 
 const pts = (...uv: [number, number][]) => uv.map(([u, v]) => uvToSvg(u, v).join(",")).join(" ");
 
-export function mountUvInset(store: Store, root: HTMLElement): () => void {
+export function mountUvInset(root: HTMLElement, store: Store, actions: Actions): () => void {
   const svg = el("svg", {
     viewBox: `-28 -8 ${UV_SIZE + 36} ${UV_SIZE + 36}`,
     class: "uv-svg",
@@ -89,7 +91,7 @@ export function mountUvInset(store: Store, root: HTMLElement): () => void {
   });
 
   // Drag: the move is relative to where the drag began, so a lagging answer never makes it jump.
-  let start: { u: number; v: number; P: Vec3; e12: Vec3; e13: Vec3 } | null = null;
+  let start: { u: number; v: number; P: Vec3; e12: Vec3; e13: Vec3; grain: number } | null = null;
   const toUv = (event: PointerEvent): [number, number] => {
     const pt = svg.createSVGPoint();
     pt.x = event.clientX;
@@ -103,21 +105,21 @@ export function mountUvInset(store: Store, root: HTMLElement): () => void {
     const src = store.settings.value.mode === "distance" ? result.closest : result.intersect;
     if (src.u === null || src.v === null) return;
     event.preventDefault();
+    if (!actions.startDrag("P").ok) return; // P is fixed by this page: the notice says so
     dot.setPointerCapture(event.pointerId);
     const [u, v] = toUv(event);
-    start = { u, v, P: store.scene.value.P, e12: result.intersect.e12, e13: result.intersect.e13 };
-    store.dragging.value = "P";
+    const scene = store.scene.peek();
+    start = { u, v, P: scene.P, e12: result.intersect.e12, e13: result.intersect.e13, grain: dragGrain(scene) };
   };
   const onMove = (event: PointerEvent) => {
     if (!start) return;
     const [u, v] = toUv(event);
-    const P = moveAlongPlane(start.P, start.e12, start.e13, u - start.u, v - start.v);
-    store.scene.value = { ...store.scene.value, P };
+    actions.setHandle("P", moveAlongPlane(start.P, start.e12, start.e13, u - start.u, v - start.v, start.grain));
   };
   const onUp = () => {
     if (!start) return;
     start = null;
-    store.dragging.value = null;
+    actions.endDrag();
   };
   dot.addEventListener("pointerdown", onDown);
   dot.addEventListener("pointermove", onMove);

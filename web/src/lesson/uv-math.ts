@@ -1,6 +1,7 @@
 // Pure helpers of the (u, v) inset: the map between (u, v) and the inset's pixels, and the
 // input move that carries P parallel to the triangle's plane. Unit-tested; none of them is an
 // answer (u, v always come from Python).
+import { snapMoved } from "../state/precision";
 import type { Vec3 } from "../state/scene";
 
 /** The (u, v) window the inset shows: the reference triangle with room around it. */
@@ -28,16 +29,14 @@ export const clampUv = (x: number): number => Math.max(UV_MIN, Math.min(UV_MAX, 
 
 /**
  * P moved parallel to the plane so that its crossing moves by (du, dv): P + du e12 + dv e13,
- * rounded to `step` so links stay short. r is untouched, so α does not change.
+ * the coordinates that moved rounded to `step` (pick it from the scene's size: dragGrain) so
+ * links stay short. r is untouched, so α does not change.
  */
 export function moveAlongPlane(P: Vec3, e12: Vec3, e13: Vec3, du: number, dv: number, step = 1e-3): Vec3 {
-  const round = (x: number) => {
-    const y = Number((Math.round(x / step) * step).toFixed(12));
-    return Object.is(y, -0) ? 0 : y;
-  };
-  return [
-    round(P[0] + du * e12[0] + dv * e13[0]),
-    round(P[1] + du * e12[1] + dv * e13[1]),
-    round(P[2] + du * e12[2] + dv * e13[2]),
+  const moved: Vec3 = [
+    P[0] + du * e12[0] + dv * e13[0],
+    P[1] + du * e12[1] + dv * e13[1],
+    P[2] + du * e12[2] + dv * e13[2],
   ];
+  return snapMoved(P, moved, step);
 }

@@ -6,6 +6,8 @@ import { addShortcut } from "../inputs/shortcuts";
 import { h, mathSegments, setText } from "../panels/dom";
 import type { ColorName } from "../state/palette";
 import { TexBlock } from "../panels/katex-block";
+import type { Actions } from "../state/actions";
+import { lessonKeysEnabled } from "../state/settings";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { STEPS, clampStep } from "./steps";
@@ -24,16 +26,7 @@ function colouredText(text: string): (Node | string)[] {
   });
 }
 
-/** Moves the walkthrough to step n (opening it if closed) and the mode with it. */
-export function goToStep(store: Store, n: number): void {
-  const step = clampStep(n);
-  const settings = store.settings.value;
-  const mode = settings.mode === "fan" ? "fan" : STEPS[step]!.mode;
-  if (settings.step === step && settings.mode === mode) return;
-  store.settings.value = { ...settings, step, mode };
-}
-
-export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHandle): () => void {
+export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actions, view: ViewHandle): () => void {
   const counter = h("span", { class: "wt-counter", "data-testid": "step-counter" });
   const title = h("h3", { class: "wt-title", "data-testid": "step-title" });
   const text = h("p", { class: "wt-text" });
@@ -49,7 +42,7 @@ export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHand
   const dots = h("ol", { class: "wt-dots", "aria-label": "Steps" });
   const dotButtons = STEPS.map((s, i) => {
     const b = h("button", { type: "button", title: s.title, "aria-label": `Step ${i + 1}: ${s.title}` });
-    b.addEventListener("click", () => goToStep(store, i));
+    b.addEventListener("click", () => actions.goToStep(i));
     dots.append(h("li", {}, b));
     return b;
   });
@@ -63,17 +56,15 @@ export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHand
   root.dataset.testid = "walkthrough";
 
   const current = () => store.settings.value.step ?? 0;
-  prev.addEventListener("click", () => goToStep(store, current() - 1));
-  next.addEventListener("click", () => goToStep(store, current() + 1));
-  swap.addEventListener("click", () => {
-    const s = store.scene.value;
-    store.scene.value = { ...s, v2: s.v3, v3: s.v2 };
-  });
+  prev.addEventListener("click", () => actions.goToStep(current() - 1));
+  next.addEventListener("click", () => actions.goToStep(current() + 1));
+  swap.addEventListener("click", () => actions.swapV2V3());
 
   // Global keys (also when the panel has no focus): a presenter's clicker sends PageDown/PageUp.
   const step = (delta: number) => () => {
-    if (store.settings.value.step === null) return;
-    goToStep(store, current() + delta);
+    const settings = store.settings.peek();
+    if (settings.step === null || !lessonKeysEnabled(settings)) return;
+    actions.goToStep(current() + delta);
   };
   const removeKeys = [
     addShortcut({ keys: ["ArrowRight", "PageDown"], description: "Next walkthrough step", run: step(1) }),
@@ -93,9 +84,6 @@ export function mountWalkthrough(store: Store, root: HTMLElement, view: ViewHand
     tex.set(s.tex(result?.ok ? result : null));
     if (i === lastStep) return;
     lastStep = i;
-    // A link straight to a step (step=12) brings that step's mode with it.
-    const settings = store.settings.peek();
-    if (settings.mode !== "fan" && settings.mode !== s.mode) store.settings.value = { ...settings, mode: s.mode };
     root.dataset.step = String(i);
     setText(counter, `Step ${i + 1} of ${STEPS.length}`);
     setText(title, s.title);

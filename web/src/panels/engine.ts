@@ -5,7 +5,7 @@ import type { Store } from "../state/store";
 import { engineView } from "./engine-text";
 import { h, setText } from "./dom";
 
-export function mountEngine(store: Store, root: HTMLElement, onRetry?: () => void): () => void {
+export function mountEngine(root: HTMLElement, store: Store, onRetry?: () => void): () => void {
   const spinner = h("span", { class: "engine-spinner", "aria-hidden": "true" });
   const text = h("span", { class: "engine-text" });
   const percent = h("span", { class: "engine-percent", "aria-hidden": "true" });

@@ -26,7 +26,7 @@ export interface EquationPanel {
 
 const step = (title: string, ...children: Node[]) => h("div", { class: "eq-step" }, h("h3", {}, title), ...children);
 
-export function mountEquation(store: Store, root: HTMLElement): EquationPanel {
+export function mountEquation(root: HTMLElement, store: Store): EquationPanel {
   const block = () => new TexBlock();
   const [rearranged, symbolic, edges, numeric, inverse, det, solutionSymbolic, solution] = Array.from(
     { length: 8 },

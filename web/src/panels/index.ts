@@ -8,7 +8,7 @@ import { mountEquation } from "./equation";
 import { mountSolution } from "./solution";
 import { mountStale } from "./stale";
 
-export { texStats } from "./katex-block";
+export { observeTex } from "./katex-block";
 
 export interface PanelElements {
   engine: HTMLElement;
@@ -23,13 +23,13 @@ export interface PanelOptions {
 }
 
 /** Mounts the engine status and the three panels; returns a function that removes them. */
-export function mountPanels(store: Store, els: PanelElements, options: PanelOptions = {}): () => void {
-  const equation = mountEquation(store, els.equation);
+export function mountPanels(els: PanelElements, store: Store, options: PanelOptions = {}): () => void {
+  const equation = mountEquation(els.equation, store);
   const disposers = [
-    mountEngine(store, els.engine, options.onRetry),
-    mountVerdict(store, els.verdict),
+    mountEngine(els.engine, store, options.onRetry),
+    mountVerdict(els.verdict, store),
     () => equation.dispose(),
-    mountSolution(store, els.solution),
+    mountSolution(els.solution, store),
   ];
   const verdict = els.verdict.querySelector<HTMLElement>('[data-testid="verdict"]');
   if (verdict)

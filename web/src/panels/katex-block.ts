@@ -13,8 +13,15 @@ const OPTIONS = {
   strict: (code: string) => (code === "unknownSymbol" ? "ignore" : "warn"),
 } as const;
 
-/** How much KaTeX work the panels did (window.__raytri.tex; npm run bench reports it). */
-export const texStats = { renders: 0, patched: 0, skipped: 0, ms: 0 };
+/** What one set() did: skipped (same TeX), patched in place, or rendered anew. */
+export type TexWork = "skipped" | "patched" | "rendered";
+type TexObserver = (work: TexWork, ms: number) => void;
+let observer: TexObserver | null = null;
+
+/** Lets the benchmark count KaTeX's work; the page itself keeps no counters. */
+export function observeTex(fn: TexObserver | null): void {
+  observer = fn;
+}
 
 export class TexBlock {
   readonly el: HTMLDivElement;
@@ -29,7 +36,7 @@ export class TexBlock {
   /** Shows `tex` (null hides the block). Returns whether anything was re-rendered. */
   set(tex: string | null): boolean {
     if (tex === this.last) {
-      texStats.skipped++;
+      observer?.("skipped", 0);
       return false;
     }
     this.last = tex;
@@ -41,13 +48,10 @@ export class TexBlock {
     }
     const t0 = performance.now();
     const markup = katex.renderToString(tex, OPTIONS); // our own TeX, never user text
-    if (this.patch(markup)) texStats.patched++;
-    else {
-      this.el.innerHTML = markup;
-      texStats.renders++;
-    }
+    const patched = this.patch(markup);
+    if (!patched) this.el.innerHTML = markup;
     this.markup = markup;
-    texStats.ms += performance.now() - t0;
+    observer?.(patched ? "patched" : "rendered", performance.now() - t0);
     return true;
   }
 

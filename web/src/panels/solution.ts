@@ -22,7 +22,7 @@ function pointsAgree(a: Vec3 | null, b: Vec3 | null): string {
     : `Both ways give the same point (they differ by ${showNumber(gap, 2)}, rounding).`;
 }
 
-export function mountSolution(store: Store, root: HTMLElement): () => void {
+export function mountSolution(root: HTMLElement, store: Store): () => void {
   const values: Record<Unknown, HTMLElement> = {
     alpha: h("span", { class: "unknown-value", "data-testid": "alpha", "data-value": "" }),
     u: h("span", { class: "unknown-value", "data-testid": "u", "data-value": "" }),

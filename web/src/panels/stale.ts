@@ -4,7 +4,6 @@
 import { effect, type ReadonlySignal } from "@preact/signals-core";
 import type { Store } from "../state/store";
 import type { Result } from "../state/result";
-import { sameScene } from "../state/scene";
 
 export interface ShownAnswer {
   panel: HTMLElement;
@@ -15,14 +14,12 @@ export interface ShownAnswer {
 export function mountStale(store: Store, panels: readonly ShownAnswer[], verdict: HTMLElement): () => void {
   const stops = [
     effect(() => {
-      const result = store.result.value;
-      verdict.dataset.current = String(result !== null && sameScene(result.scene, store.scene.value));
+      verdict.dataset.current = String(store.current.value);
     }),
     ...panels.map(({ panel, shown }) =>
       effect(() => {
-        const result = shown.value;
-        const late = store.late.value && result !== null && !sameScene(result.scene, store.scene.value);
-        panel.classList.toggle("stale", late); // no mutation when it already is so
+        // Late means the newest answer trails the scene, so what a panel shows (never newer) does too.
+        panel.classList.toggle("stale", store.late.value && shown.value !== null); // no mutation when already so
       }),
     ),
   ];

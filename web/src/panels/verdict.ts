@@ -16,7 +16,7 @@ function spokenNumbers(result: Result | null): string {
   return ` α = ${formatNumber(alpha, 3)}, u = ${formatNumber(u, 3)}, v = ${formatNumber(v, 3)}.`;
 }
 
-export function mountVerdict(store: Store, root: HTMLElement): () => void {
+export function mountVerdict(root: HTMLElement, store: Store): () => void {
   const icon = h("span", { class: "verdict-icon", "aria-hidden": "true" });
   const headline = h("span", { class: "verdict-headline" });
   const details = h("ul", { class: "verdict-details" });

@@ -33,7 +33,7 @@ export interface PythonTab {
   dispose(): void;
 }
 
-export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLElement): PythonTab {
+export function mountPythonTab(root: HTMLElement, store: Store, solver: SolverClient): PythonTab {
   const files = h("div", { class: "py-files", role: "tablist", "aria-label": "Solver files" });
   const editorBox = h("div", { class: "py-editor", "data-testid": "python-editor" });
   const run = h("button", { type: "button", "data-testid": "python-run", disabled: true }, "Run");

@@ -2,9 +2,10 @@
 // image, copy as Python). Plain buttons, so Tab reaches each; the outcome is said in a status line.
 import { effect } from "@preact/signals-core";
 import { h, setText } from "../panels/dom";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
-import { toggleFullscreen, togglePresent } from "../present/presenter";
+import { toggleFullscreen } from "../present/presenter";
 import { nextThemeChoice } from "../theme/resolve";
 import { copyText } from "./clipboard";
 import { saveImage } from "./image";
@@ -13,7 +14,7 @@ import { pythonSnippet } from "./python";
 
 const THEME_LABEL = { light: "Theme: light", dark: "Theme: dark", auto: "Theme: auto" } as const;
 
-export function mountToolbar(root: HTMLElement, store: Store, view: ViewHandle): () => void {
+export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, view: ViewHandle): () => void {
   const status = h("span", { class: "toolbar-status", role: "status", "data-testid": "share-status" });
   let clear: ReturnType<typeof setTimeout> | undefined;
   const say = (text: string) => {
@@ -32,11 +33,11 @@ export function mountToolbar(root: HTMLElement, store: Store, view: ViewHandle):
   };
 
   const present = button("present-toggle", "Present", "Presenter mode: large type, high contrast (key P)", () =>
-    togglePresent(store),
+    actions.togglePresent(),
   );
   const fullscreen = button("fullscreen", "Fullscreen", "Fullscreen (key F)", () => toggleFullscreen());
   const theme = button("theme-toggle", THEME_LABEL.auto, "Light, dark, or follow the system", () => {
-    store.settings.value = { ...store.settings.value, theme: nextThemeChoice(store.settings.value.theme) };
+    actions.setTheme(nextThemeChoice(store.settings.peek().theme));
   });
   const share = h(
     "span",

@@ -1,11 +1,12 @@
-// The main thread's side of the solver: owns the worker, coalesces requests and restarts a
-// worker that dies or stops answering. At most one request is in flight; while it runs, newer
-// scenes replace each other, so a drag storm builds no queue and the last scene always wins.
+// The main thread's side of the solver: one worker link (boot, restarts, watchdogs, heartbeat)
+// and two "latest wins" channels over it, the single solve and the ray fan, plus the Python
+// tab's edited solver files, which go out one at a time while the solves wait.
 import type { EngineState, Result, SolverAnswer } from "../state/result";
 import { sameScene, type Scene } from "../state/scene";
-import type { FanResult } from "../state/fan";
-import { FanChannel, type FanJob } from "./fan-channel";
-import type { FromWorker, ToWorker, WorkerLike } from "./protocol";
+import { decodeFan, fanRays, type FanResult } from "../state/fan";
+import { LatestWins } from "./latest-wins";
+import type { ToWorker, WorkerLike } from "./protocol";
+import { WorkerLink, type Reply, type Request } from "./worker-link";
 
 export interface SolverClientOptions {
   createWorker: () => WorkerLike;
@@ -22,16 +23,15 @@ export interface SolverClientOptions {
   onFan?: (result: FanResult) => void;
   onFanError?: (job: FanJob, message: string) => void;
   fanTimeoutMs?: number;
-  /**
-   * While idle, ping the worker this often and restart it if a ping is not answered within
-   * 3 × this, so a worker that died silently (terminated) is noticed without a request. 0 = off.
-   */
+  /** See WorkerLinkOptions.heartbeatMs. */
   heartbeatMs?: number;
+  /** Every worker made (the test hooks' way to a worker). */
+  onWorker?: (worker: WorkerLike) => void;
 }
 
-interface InFlight {
-  id: number;
+export interface FanJob {
   scene: Scene;
+  count: number;
 }
 
 /** How a request to run edited solver files ended. */
@@ -43,84 +43,107 @@ export type LoadOutcome =
   | { ok: false; stopped: string };
 
 interface LoadRequest {
-  id: number;
   files: Record<string, string>;
   scene: Scene;
   resolve: (outcome: LoadOutcome) => void;
+  sent: boolean;
 }
 
 export class SolverClient {
-  private worker: WorkerLike | null = null;
-  private ready = false;
-  private nextId = 1;
-  private inFlight: InFlight | null = null;
-  private pending: Scene | null = null;
-  private lastSent: Scene | null = null;
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private restarts: number[] = [];
-  /** Edited solver files waiting to be sent, or sent and not yet answered. */
+  readonly link: WorkerLink;
+  private readonly solves: LatestWins<Scene>;
+  private readonly fans: LatestWins<FanJob>;
   private load: LoadRequest | null = null;
-  private loadSent = false;
-  private stopReason = "";
+  private fresh: ((outcome: LoadOutcome) => void) | null = null;
   private readonly solveTimeoutMs: number;
-  private readonly startTimeoutMs: number;
-  private readonly maxRestarts: number;
-  private readonly fanChannel: FanChannel;
-  private heartbeat: ReturnType<typeof setInterval> | null = null;
-  private pingSentAt: number | null = null;
-  private readonly asked = new Map<number, (json: string) => void>();
 
-  constructor(private readonly options: SolverClientOptions) {
+  constructor(options: SolverClientOptions) {
     this.solveTimeoutMs = options.solveTimeoutMs ?? 5000;
-    this.startTimeoutMs = options.startTimeoutMs ?? 120_000;
-    this.maxRestarts = options.maxRestarts ?? 3;
-    this.fanChannel = new FanChannel({
-      send: (message, transfer) => this.worker?.postMessage(message, transfer),
-      onResult: (result) => options.onFan?.(result),
-      onError: (job, message) => options.onFanError?.(job, message),
-      onTimeout: (why) => this.crashed(this.worker, why),
-      timeoutMs: options.fanTimeoutMs ?? 15_000,
+    const fanTimeoutMs = options.fanTimeoutMs ?? 15_000;
+    this.link = new WorkerLink({
+      createWorker: options.createWorker,
+      init: options.init,
+      onEngine: (state) => {
+        if (state.state === "error") this.settleFresh({ ok: false, stopped: state.message });
+        options.onEngine(state);
+      },
+      onReady: () => {
+        this.settleFresh({ ok: true });
+        this.pump();
+      },
+      onIdle: () => this.pump(),
+      onStopped: () => {
+        this.solves.workerStopped(true); // the next worker may run another solver: solve again
+        this.fans.workerStopped(false);
+      },
+      startTimeoutMs: options.startTimeoutMs,
+      maxRestarts: options.maxRestarts,
+      heartbeatMs: options.heartbeatMs,
+      onWorker: options.onWorker,
     });
-    this.boot("Loading Python (Pyodide) and numpy…");
-  }
-
-  /** Ask for a ray fan; latest wins, one in flight, independent of single solves. */
-  fan(job: FanJob | null): void {
-    if (job) this.fanChannel.request(job);
-    else this.fanChannel.cancel();
-  }
-
-  /**
-   * Solve one scene outside the coalescing pipeline (tests and the benchmark: many scenes
-   * back to back without redrawing the page). Resolves with Python's JSON answer.
-   */
-  ask(scene: Scene): Promise<string> {
-    if (!this.ready || !this.worker) return Promise.reject(new Error("Python is not ready"));
-    const id = this.nextId++;
-    this.worker.postMessage({ type: "solve", id, scene });
-    return new Promise((resolve) => this.asked.set(id, resolve));
-  }
-
-  /** Test hook: end the worker the way a crash would, without telling the client. */
-  killWorkerForTest(): void {
-    this.worker?.terminate();
+    this.solves = new LatestWins<Scene>({
+      link: this.link,
+      same: sameScene,
+      request: (scene) => ({ request: { type: "solve", scene } }),
+      onReply: (scene, reply) => {
+        if (reply.type === "answer") options.onResult({ ...decode(reply.json), scene, ms: reply.ms });
+      },
+      timeoutMs: this.solveTimeoutMs,
+      timeoutWhy: `Python did not answer within ${this.solveTimeoutMs / 1000} s`,
+    });
+    this.fans = new LatestWins<FanJob>({
+      link: this.link,
+      same: (a, b) => a.count === b.count && sameScene(a.scene, b.scene),
+      // The rays are made when the request is sent, so a request survives a worker restart.
+      request: (job) => {
+        const directions = fanRays(job.scene, job.count);
+        return { request: { type: "fan", scene: job.scene, directions }, transfer: [directions.buffer] };
+      },
+      onReply: (job, reply) => {
+        if (reply.type !== "fan-answer") return;
+        if (!reply.buffer) return options.onFanError?.(job, reply.error ?? "Python could not solve the fan");
+        try {
+          options.onFan?.(decodeFan(reply.buffer, reply.count, job.scene, reply.ms));
+        } catch (err) {
+          options.onFanError?.(job, String(err));
+        }
+      },
+      timeoutMs: fanTimeoutMs,
+      timeoutWhy: `the ray fan took longer than ${fanTimeoutMs / 1000} s`,
+    });
+    this.link.boot("Loading Python (Pyodide) and numpy…");
   }
 
   /** Ask for the answer to `scene`. Cheap to call on every pointer move. */
   solve(scene: Scene): void {
-    this.pending = scene;
-    this.pump();
+    this.solves.request(scene);
   }
 
-  /** Start a fresh worker (the Retry button, or after a crash); the latest scene is re-solved. */
+  /** Ask for a ray fan (latest wins, independent of single solves); null: fan mode ended. */
+  fan(job: FanJob | null): void {
+    if (job) this.fans.request(job);
+    else this.fans.cancel();
+  }
+
+  /** Start a fresh worker (the Retry button); the latest scene is solved again. */
   restart(stage = "Restarting Python…"): void {
-    // The new worker may run another solver (the shipped one): solve the latest scene again.
-    this.pending ??= this.inFlight?.scene ?? this.lastSent;
-    this.boot(stage);
+    this.link.boot(stage);
   }
 
-  dispose(): void {
-    this.stopWorker();
+  /**
+   * A fresh interpreter with the shipped solver (the Python tab's Reset): a new worker, so
+   * nothing an edit did to Python (patched modules, timers, memory) survives. Resolves once the
+   * new worker is ready.
+   */
+  freshStart(): Promise<LoadOutcome> {
+    this.load?.resolve({ ok: false, stopped: "replaced by Reset" });
+    this.load = null;
+    this.solves.hold(false);
+    this.settleFresh({ ok: false, stopped: "replaced by a newer Reset" });
+    return new Promise((resolve) => {
+      this.fresh = resolve;
+      this.link.boot("Starting a fresh Python with the shipped solver…", "Python was reset");
+    });
   }
 
   /**
@@ -131,207 +154,94 @@ export class SolverClient {
   loadSolver(files: Record<string, string>, scene: Scene): Promise<LoadOutcome> {
     this.load?.resolve({ ok: false, stopped: "replaced by a newer edit" });
     return new Promise((resolve) => {
-      this.load = { id: this.nextId++, files, scene, resolve };
-      this.loadSent = false;
+      this.load = { files, scene, resolve, sent: false };
+      this.solves.hold(true);
       this.pump();
     });
   }
 
-  private sendLoad(): boolean {
-    if (!this.load || this.loadSent || !this.worker) return false;
-    this.loadSent = true;
-    const { id, files, scene } = this.load;
-    this.arm(this.solveTimeoutMs, () =>
-      this.crashed(this.worker, `the solver did not return within ${this.solveTimeoutMs / 1000} s`),
-    );
-    this.worker.postMessage({ type: "load", id, files, scene });
-    return true;
+  /** One request outside the channels (test and benchmark hooks: many scenes back to back). */
+  call(request: Request, timeoutMs = this.solveTimeoutMs): Promise<Reply> {
+    return new Promise((resolve, reject) => {
+      const sent = this.link.send(request, {
+        timeoutMs,
+        timeoutWhy: `Python did not answer within ${timeoutMs / 1000} s`,
+        onReply: resolve,
+        onGone: (why) => reject(new Error(why)),
+      });
+      if (!sent) reject(new Error("Python is not ready"));
+    });
   }
 
-  private loaded(message: Extract<FromWorker, { type: "loaded" }>): void {
-    if (!this.load || message.id !== this.load.id) return;
-    this.clearTimer();
-    const { resolve } = this.load;
-    this.load = null;
-    this.loadSent = false;
-    if (message.ok) {
-      // Solve the latest scene again, with the new solver.
-      this.pending = this.pending ?? this.lastSent;
-      this.lastSent = null;
-    }
-    resolve(message.ok ? { ok: true } : { ok: false, traceback: message.traceback });
-    this.pump();
-  }
-
-  private boot(stage: string): void {
-    this.stopWorker();
-    this.options.onEngine({ state: "loading", stage, progress: 0 });
-    let worker: WorkerLike;
-    try {
-      worker = this.options.createWorker();
-    } catch (err) {
-      // e.g. a sandboxed iframe (opaque origin) may refuse the page's own worker script
-      this.fail(
-        `Python cannot start in this frame: the browser refused its Web Worker (${err instanceof Error ? err.message : String(err)}).`,
-      );
-      return;
-    }
-    this.worker = worker;
-    worker.onmessage = (event) => this.receive(worker, event.data);
-    worker.onerror = (event) => this.crashed(worker, describe(event));
-    worker.onmessageerror = () => this.crashed(worker, "a message from Python could not be read");
-    this.arm(this.startTimeoutMs, () => this.fail("Python took too long to start. Check the connection and retry."));
-    worker.postMessage(this.options.init);
-    this.startHeartbeat();
-  }
-
-  private stopWorker(): void {
-    this.clearTimer();
-    if (this.load && this.loadSent) {
-      // A fresh worker starts with the shipped solver: the edit is dropped, not retried.
-      this.load.resolve({ ok: false, stopped: this.stopReason || "Python was restarted" });
-      this.load = null;
-      this.loadSent = false;
-    }
-    this.stopHeartbeat();
-    this.fanChannel.setReady(false);
-    if (this.worker) {
-      this.worker.onmessage = this.worker.onerror = this.worker.onmessageerror = null;
-      this.worker.terminate();
-    }
-    this.worker = null;
-    this.ready = false;
-    this.inFlight = null;
-    this.lastSent = null;
-  }
-
-  private receive(worker: WorkerLike, message: FromWorker): void {
-    if (worker !== this.worker) return; // a message from a worker already replaced
-    this.pingSentAt = null; // any message shows the worker is alive
-    switch (message.type) {
-      case "progress":
-        this.options.onEngine({ state: "loading", stage: message.stage, progress: message.progress });
-        break;
-      case "ready":
-        this.clearTimer();
-        this.ready = true;
-        this.options.onEngine({
-          state: "ready",
-          versions: message.versions,
-          startMs: message.startMs,
-          fromSnapshot: message.fromSnapshot,
-        });
-        this.pump();
-        this.fanChannel.setReady(true);
-        break;
-      case "fan-answer":
-        this.fanChannel.receive(message);
-        break;
-      case "pong":
-        this.pingSentAt = null;
-        break;
-      case "failed":
-        this.fail(message.message);
-        break;
-      case "loaded":
-        this.loaded(message);
-        break;
-      case "answer": {
-        const asked = this.asked.get(message.id);
-        if (asked) {
-          this.asked.delete(message.id);
-          asked(message.json);
-          break;
-        }
-        if (!this.inFlight || message.id !== this.inFlight.id) return;
-        this.clearTimer();
-        const { scene } = this.inFlight;
-        this.inFlight = null;
-        this.options.onResult({ ...decode(message.json), scene, ms: message.ms });
-        this.pump();
-        break;
-      }
-    }
+  dispose(): void {
+    this.link.dispose();
   }
 
   private pump(): void {
-    if (!this.ready || this.inFlight || this.loadSent || !this.worker) return;
-    if (this.sendLoad()) return;
-    if (!this.pending) return;
-    const scene = this.pending;
-    this.pending = null;
-    if (this.lastSent && sameScene(scene, this.lastSent)) return;
-    const id = this.nextId++;
-    this.inFlight = { id, scene };
-    this.lastSent = scene;
-    this.arm(this.solveTimeoutMs, () =>
-      this.crashed(this.worker, `Python did not answer within ${this.solveTimeoutMs / 1000} s`),
+    this.sendLoad();
+    this.solves.pump();
+    this.fans.pump();
+  }
+
+  /** Edited files go out once no solve is in flight; solves wait until they are answered. */
+  private sendLoad(): void {
+    const load = this.load;
+    if (!load || load.sent || this.solves.busy || !this.link.ready) return;
+    load.sent = true;
+    const done = (outcome: LoadOutcome) => {
+      if (this.load !== load) return;
+      this.load = null;
+      this.solves.hold(false);
+      if (outcome.ok) this.solves.again(); // the same scene, answered by the new solver
+      load.resolve(outcome);
+    };
+    this.link.send(
+      { type: "load", files: load.files, scene: load.scene },
+      {
+        timeoutMs: this.solveTimeoutMs,
+        timeoutWhy: `the solver did not return within ${this.solveTimeoutMs / 1000} s`,
+        onReply: (reply) => {
+          if (reply.type === "loaded") done(reply.ok ? { ok: true } : { ok: false, traceback: reply.traceback });
+        },
+        // A fresh worker starts with the shipped solver: the edit is dropped, not retried.
+        onGone: (why) => done({ ok: false, stopped: why }),
+      },
     );
-    this.worker.postMessage({ type: "solve", id, scene });
   }
 
-  private crashed(worker: WorkerLike | null, why: string): void {
-    if (worker !== this.worker) return;
-    const now = Date.now();
-    this.restarts = this.restarts.filter((t) => now - t < 60_000);
-    if (this.restarts.length >= this.maxRestarts) {
-      this.fail(`Python stopped (${why}) and keeps failing after ${this.maxRestarts} restarts.`);
-      return;
-    }
-    this.restarts.push(now);
-    this.stopReason = why;
-    this.restart(`Python stopped (${why}); restarting…`);
-    this.stopReason = "";
-  }
-
-  private fail(message: string): void {
-    if (this.inFlight && !this.pending) this.pending = this.inFlight.scene;
-    this.stopWorker();
-    this.options.onEngine({ state: "error", message });
-  }
-
-  /** Idle liveness check: a terminated worker sends nothing, so ask it to answer. */
-  private startHeartbeat(): void {
-    const every = this.options.heartbeatMs ?? 0;
-    if (!every) return;
-    this.pingSentAt = null;
-    this.heartbeat = setInterval(() => {
-      // Busy is not dead: a running solve, edited-solver load or fan has its own watchdog.
-      if (!this.ready || !this.worker || this.inFlight || this.loadSent || this.fanChannel.busy) return;
-      if (this.pingSentAt === null) {
-        this.pingSentAt = Date.now();
-        this.worker.postMessage({ type: "ping", id: this.pingSentAt });
-      } else if (Date.now() - this.pingSentAt > 3 * every) {
-        this.crashed(this.worker, "the worker stopped answering");
-      }
-    }, every);
-  }
-
-  private stopHeartbeat(): void {
-    if (this.heartbeat !== null) clearInterval(this.heartbeat);
-    this.heartbeat = null;
-    this.pingSentAt = null;
-  }
-
-  private arm(ms: number, onTimeout: () => void): void {
-    this.clearTimer();
-    this.timer = setTimeout(onTimeout, ms);
-  }
-
-  private clearTimer(): void {
-    if (this.timer !== null) clearTimeout(this.timer);
-    this.timer = null;
+  private settleFresh(outcome: LoadOutcome): void {
+    const resolve = this.fresh;
+    this.fresh = null;
+    resolve?.(outcome);
   }
 }
 
-function decode(json: string): SolverAnswer {
+/**
+ * Python's answer, checked for the shape the panels read: an edited solver may answer anything,
+ * and that must show an error, not throw inside a panel.
+ */
+export function decode(json: string): SolverAnswer {
+  let answer: unknown;
   try {
-    return JSON.parse(json) as SolverAnswer;
+    answer = JSON.parse(json);
   } catch {
     return { ok: false, error: "Python's answer was not valid JSON." };
   }
-}
-
-function describe(event: ErrorEvent | Event): string {
-  return "message" in event && event.message ? event.message : "the worker crashed";
+  const isObject = (x: unknown): x is Record<string, unknown> => typeof x === "object" && x !== null;
+  if (!isObject(answer)) return { ok: false, error: "Python's answer was not an object." };
+  if (answer.ok === false) return { ok: false, error: String(answer.error ?? "Python could not solve it") };
+  const { intersect, closest } = answer;
+  const shaped =
+    answer.ok === true &&
+    isObject(intersect) &&
+    ["inside", "outside", "parallel", "degenerate"].includes(String(intersect.status)) &&
+    Array.isArray(intersect.matrix) &&
+    Array.isArray(intersect.e12) &&
+    Array.isArray(intersect.e13) &&
+    Array.isArray(intersect.normal) &&
+    isObject(closest) &&
+    typeof closest.status === "string";
+  return shaped
+    ? (answer as SolverAnswer)
+    : { ok: false, error: "Python's answer did not have the shape raytri.web.solve gives (an edited solver?)." };
 }

@@ -1,24 +1,38 @@
 // Connects the store to the Python solver: every new Scene is sent (coalesced), every answer
-// lands in store.result, tagged with the Scene it answers.
+// is handed to the actions, tagged with the Scene it answers.
 import { effect } from "@preact/signals-core";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import { SolverClient } from "./client";
 import type { WorkerLike } from "./protocol";
 import { SOLVER_SOURCES } from "./sources";
 import { connectFan } from "./fan";
 
-export function connectSolver(store: Store): SolverClient {
+export interface SolverHooks {
+  /** Every worker made (test hooks only). */
+  onWorker?: (worker: WorkerLike) => void;
+  /** Asks the worker for its memory figures (benchmark only). */
+  memoryHook?: boolean;
+}
+
+export function connectSolver(store: Store, actions: Actions, hooks: SolverHooks = {}): SolverClient {
   const client = new SolverClient({
     createWorker: () =>
       new Worker(new URL("./worker.ts", import.meta.url), { type: "module", name: "raytri-python" }) as WorkerLike,
-    init: { type: "init", indexURL: new URL("pyodide/", document.baseURI).href, sources: SOLVER_SOURCES },
-    onEngine: (state) => (store.engine.value = state),
-    onResult: (result) => (store.result.value = result),
-    onFan: (fan) => (store.fan.value = fan),
-    onFanError: (_job, message) => (store.notices.value = [...store.notices.peek(), `The ray fan failed: ${message}`]),
+    init: {
+      type: "init",
+      indexURL: new URL("pyodide/", document.baseURI).href,
+      sources: SOLVER_SOURCES,
+      memoryHook: hooks.memoryHook === true,
+    },
+    onEngine: (state) => actions.setEngine(state),
+    onResult: (result) => actions.receiveResult(result),
+    onFan: (fan) => actions.receiveFan(fan),
+    onFanError: (_job, message) => actions.notify(`The ray fan failed: ${message}`),
     heartbeatMs: 1000,
+    onWorker: hooks.onWorker,
   });
   effect(() => client.solve(store.scene.value));
-  connectFan(store, client);
+  connectFan(store, actions, client);
   return client;
 }

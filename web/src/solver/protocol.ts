@@ -11,7 +11,8 @@ export interface SolverSource {
 }
 
 export type ToWorker =
-  | { type: "init"; indexURL: string; sources: SolverSource[] }
+  /** memoryHook: expose self.__raytriMemory for the benchmark (never set on a student's page). */
+  | { type: "init"; indexURL: string; sources: SolverSource[]; memoryHook?: boolean }
   | { type: "solve"; id: number; scene: Scene }
   /** Edited solver files ({"intersect.py": text, …}); tried on `scene` before they are kept. */
   | { type: "load"; id: number; files: Record<string, string>; scene: Scene }

@@ -106,7 +106,7 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
     ) as string,
   ) as Record<string, string>;
   versions.pyodide = pyodide.version;
-  exposeMemory(pyodide);
+  if (memoryHook) exposeMemory(pyodide);
   starting = false;
   post({ type: "ready", versions, startMs: performance.now() - t0, fromSnapshot });
 }
@@ -174,6 +174,9 @@ function loadEdited(message: Extract<ToWorker, { type: "load" }>): void {
   post({ type: "loaded", id: message.id, ok: traceback === "", traceback });
 }
 
+/** Set by the benchmark's init message only: students' pages expose nothing. */
+let memoryHook = false;
+
 /**
  * Benchmark hook (npm run bench, `leak`): the wasm heap's size and Python's live object blocks,
  * read from outside with Playwright's worker.evaluate(). Reads only; holds no proxy.
@@ -212,6 +215,7 @@ self.onmessage = (event: MessageEvent<ToWorker>) => {
   const message = event.data;
   if (message.type === "load") loadEdited(message);
   else if (message.type === "init") {
+    memoryHook = message.memoryHook === true;
     start(message.indexURL, message.sources).catch((err: unknown) =>
       post({ type: "failed", message: err instanceof Error ? err.message : String(err) }),
     );

@@ -1,6 +1,14 @@
 // Scene and Settings <-> URL hash: #v1=x,y,z&v2=x,y,z&v3=x,y,z&P=x,y,z&r=x,y,z&mode=…&step=…
 // Numbers in any form Number() reads (2.5e-3, .5, 0x10). Pure, so it is unit-tested.
-import { DEFAULT_SCENE, HANDLE_NAMES, type HandleName, type Scene, type Vec3 } from "./scene";
+import {
+  checkHandle,
+  DEFAULT_SCENE,
+  HANDLE_NAMES,
+  numberFromText,
+  type HandleName,
+  type Scene,
+  type Vec3,
+} from "./scene";
 import { exactNumber } from "./format";
 import { DEFAULT_SETTINGS, SETTING_KEYS, parseSettings, settingsToParams, type Settings } from "./settings";
 
@@ -34,8 +42,8 @@ export interface ParsedHash {
   settings: Settings;
   /** One plain sentence per value that was unusable and replaced by its default. */
   problems: string[];
-  /** Keys the hash holds that are neither scene nor settings: kept as they are. */
-  extra: Map<string, string>;
+  /** Keys that are not the lab's (said in `problems`, left out of every link written). */
+  unknownKeys: string[];
 }
 
 const MAX_SHOWN = 40; // a notice quotes at most this much of a bad value
@@ -45,13 +53,13 @@ function quote(raw: string): string {
   return `“${shown}”`;
 }
 
-function parseVec3(raw: string): Vec3 | string {
+function parseVec3(name: HandleName, raw: string): Vec3 | string {
   const parts = raw.split(",");
   if (parts.length !== 3) return `needs 3 numbers separated by commas, got ${parts.length}`;
-  const values = parts.map((p) => (p.trim() === "" ? NaN : Number(p)));
+  const values = parts.map(numberFromText);
   const bad = values.findIndex((x) => !Number.isFinite(x));
   if (bad >= 0) return `${quote(parts[bad] ?? "")} is not a finite number`;
-  return values as unknown as Vec3;
+  return checkHandle(name, values);
 }
 
 export function parseHash(hash: string): ParsedHash {
@@ -62,29 +70,28 @@ export function parseHash(hash: string): ParsedHash {
     const raw = params.get(name);
     params.delete(name);
     if (raw === undefined) continue;
-    const parsed = parseVec3(raw);
+    const parsed = parseVec3(name, raw);
     if (typeof parsed === "string") problems.push(`${name} ${parsed}; using the default ${formatDefault(name)}.`);
     else scene[name] = parsed;
   }
-  if (scene.r.every((x) => x === 0)) {
-    problems.push(`r = (0, 0, 0) is no direction; using the default ${formatDefault("r")}.`);
-    scene.r = DEFAULT_SCENE.r;
-  }
   const { settings, problems: settingProblems } = parseSettings(params);
   for (const key of SETTING_KEYS) params.delete(key);
-  return { scene, settings, problems: [...problems, ...settingProblems], extra: params };
+  // Other keys are said once and dropped: the next link written leaves them out, so a junk key
+  // is never carried into every later link and copy.
+  const unknownKeys = [...params.keys()];
+  const quoted = unknownKeys.slice(0, 3).map((key) => quote(key));
+  if (unknownKeys.length > 0)
+    problems.push(
+      `${quoted.join(", ")}${unknownKeys.length > 3 ? " …" : ""} ${unknownKeys.length === 1 ? "is" : "are"} not a key of this lab's links; dropped.`,
+    );
+  return { scene, settings, problems: [...problems, ...settingProblems], unknownKeys };
 }
 
 const formatDefault = (name: HandleName): string => `(${DEFAULT_SCENE[name].map(exactNumber).join(", ")})`;
 
-/** The hash for a scene and settings (only those not at their default), then any extra keys. */
-export function toHash(
-  scene: Scene,
-  settings: Settings = DEFAULT_SETTINGS,
-  extra?: ReadonlyMap<string, string>,
-): string {
+/** The hash for a scene and settings (only those not at their default). */
+export function toHash(scene: Scene, settings: Settings = DEFAULT_SETTINGS): string {
   const parts = HANDLE_NAMES.map((name) => `${name}=${encode(scene[name].map(exactNumber).join(","))}`);
-  for (const [key, value] of [...settingsToParams(settings), ...(extra ?? [])])
-    parts.push(`${encode(key)}=${encode(value)}`);
+  for (const [key, value] of settingsToParams(settings)) parts.push(`${encode(key)}=${encode(value)}`);
   return `#${parts.join("&")}`;
 }

@@ -8,6 +8,26 @@ export type Mode = (typeof MODES)[number];
 export const THEMES = ["light", "dark"] as const;
 export type Theme = (typeof THEMES)[number];
 
+/** The page's panels by their data-panel name (web/index.html), for panels=… in the hash. */
+export const PANEL_NAMES = [
+  "tabs",
+  "walkthrough",
+  "gallery",
+  "python",
+  "exercise",
+  "verdict",
+  "distance",
+  "uv-inset",
+  "solution",
+  "equation",
+  "coordinates",
+] as const;
+/** What embed mode shows when panels=… is not given: the results only. */
+export const EMBED_DEFAULT_PANELS = ["verdict", "solution"] as const;
+
+/** origin=… that was not an origin: no parent is heard and nothing is posted (fail closed). */
+export const NO_PARENT = "none";
+
 /** The largest ray fan (mode=fan). */
 export const MAX_RAYS = 100_000;
 
@@ -22,7 +42,7 @@ export interface Settings {
   embed: boolean;
   /** Handles the user may not move (an embedding page's choice). */
   lock: readonly HandleName[];
-  /** The only parent origin an embedded page talks to, or null for any. */
+  /** The only parent origin an embedded page talks to, null for any, NO_PARENT for none. */
   origin: string | null;
   /** Which panels an embedded page shows, or null for the default set. */
   panels: readonly string[] | null;
@@ -85,14 +105,22 @@ const PARSERS: { [K in keyof Settings]: Parser<K> } = {
     return bad === undefined ? ok(list(raw) as HandleName[]) : fail(`is not a list of ${HANDLE_NAMES.join(", ")}`);
   },
   origin: (raw) => {
+    if (raw === NO_PARENT) return ok(NO_PARENT);
     try {
       const { origin } = new URL(raw);
-      return origin === "null" ? fail("is not an http(s) origin") : ok(origin);
+      if (origin !== "null" && /^https?:\/\//.test(origin)) return ok(origin);
     } catch {
-      return fail("is not an origin such as https://lms.example.edu");
+      // not a URL at all: refused below
     }
+    return fail("is not an origin such as https://lms.example.edu");
   },
-  panels: (raw) => ok(list(raw)),
+  panels: (raw) => {
+    const names = list(raw);
+    const known = names.filter((n) => (PANEL_NAMES as readonly string[]).includes(n));
+    if (known.length === 0) return fail(`names no panel (${PANEL_NAMES.join(", ")})`);
+    if (known.length < names.length) return fail(`has unknown names (panels are ${PANEL_NAMES.join(", ")})`);
+    return ok(known);
+  },
   preset: (raw) => (/^[a-z0-9-]{1,40}$/.test(raw) ? ok(raw) : fail("is not a case name")),
   rays: integer(1, MAX_RAYS),
   theme: oneOf(THEMES),
@@ -107,9 +135,29 @@ export function parseSettings(params: ReadonlyMap<string, string>): { settings: 
     if (raw === undefined) continue;
     const parsed = PARSERS[key](raw);
     if ("value" in parsed) settings[key] = parsed.value;
-    else problems.push(`${key} “${raw.length > 40 ? `${raw.slice(0, 40)}…` : raw}” ${parsed.error}; ignored.`);
+    else if (key === "origin") {
+      // An origin that cannot be read must not mean "any parent": nobody is heard instead.
+      settings.origin = NO_PARENT;
+      problems.push(`origin “${shorten(raw)}” ${parsed.error}; no embedding page will be heard.`);
+    } else problems.push(`${key} “${shorten(raw)}” ${parsed.error}; ignored.`);
   }
   return { settings: settings as unknown as Settings, problems };
+}
+
+const shorten = (raw: string): string => (raw.length > 40 ? `${raw.slice(0, 40)}…` : raw);
+
+/** The panel names to show, or null for all of them. */
+export function shownPanels(settings: Pick<Settings, "embed" | "panels">): readonly string[] | null {
+  return settings.panels ?? (settings.embed ? EMBED_DEFAULT_PANELS : null);
+}
+
+/**
+ * Whether the walkthrough's and presenter mode's page-wide keys act: not in an embedded page
+ * that shows no lesson tabs (its keys belong to the course page around it).
+ */
+export function lessonKeysEnabled(settings: Pick<Settings, "embed" | "panels">): boolean {
+  const shown = shownPanels(settings);
+  return !settings.embed || (shown !== null && (shown.includes("tabs") || shown.includes("walkthrough")));
 }
 
 /** The hash parameters for the settings that differ from the defaults, in a stable order. */

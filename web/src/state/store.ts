@@ -1,37 +1,29 @@
-// The one store. Inputs write `scene`; the solver client writes `result` and `engine`;
-// the view and the panels only read (subscribe with effect() from @preact/signals-core).
-import { signal, type Signal } from "@preact/signals-core";
+// The one store, as every module but the actions sees it: read-only signals. Only
+// state/actions.ts holds the writable signals behind them (tests/unit/one-way.test.ts checks
+// that no other module writes one), so every change passes its validation and lock checks.
+import type { ReadonlySignal } from "@preact/signals-core";
 import type { FanResult } from "./fan";
 import type { EngineState, Result } from "./result";
 import type { HandleName, Scene } from "./scene";
-import { DEFAULT_SETTINGS, type Settings } from "./settings";
+import type { Settings } from "./settings";
 
 export interface Store {
-  scene: Signal<Scene>;
+  readonly scene: ReadonlySignal<Scene>;
   /** Mode, walkthrough step and how the page is shown; in the hash beside the scene. */
-  settings: Signal<Settings>;
-  /** Python's latest answer; compare result.scene with scene to know whether it is current. */
-  result: Signal<Result | null>;
-  engine: Signal<EngineState>;
-  /** The answer has trailed the scene for longer than a moment (state/late.ts): dim it. */
-  late: Signal<boolean>;
-  /** Plain sentences about input that was refused or replaced (a bad link, a bad number). */
-  notices: Signal<readonly string[]>;
+  readonly settings: ReadonlySignal<Settings>;
+  /** Python's latest answer, tagged with the Scene it answers (it may trail the scene). */
+  readonly result: ReadonlySignal<Result | null>;
+  readonly engine: ReadonlySignal<EngineState>;
+  /** Whether `result` answers the scene on screen: the one place that decides it. */
+  readonly current: ReadonlySignal<boolean>;
+  /** The answer has trailed the scene for longer than a moment (LATE_MS): dim it as "updating". */
+  readonly late: ReadonlySignal<boolean>;
+  /** Plain sentences about input that was refused or replaced (a bad link, a locked handle). */
+  readonly notices: ReadonlySignal<readonly string[]>;
   /** The handle being dragged right now, if any (the view highlights it, the hash waits). */
-  dragging: Signal<HandleName | null>;
+  readonly dragging: ReadonlySignal<HandleName | null>;
   /** Python's latest ray fan (mode=fan), tagged with its Scene; null outside fan mode. */
-  fan: Signal<FanResult | null>;
-}
-
-export function createStore(scene: Scene, settings: Settings = DEFAULT_SETTINGS): Store {
-  return {
-    scene: signal(scene),
-    settings: signal(settings),
-    result: signal(null),
-    engine: signal({ state: "loading", stage: "Starting Python…", progress: 0 }),
-    late: signal(false),
-    notices: signal([]),
-    dragging: signal(null),
-    fan: signal(null),
-  };
+  readonly fan: ReadonlySignal<FanResult | null>;
+  /** Whether `fan` answers the scene and the ray count on screen. */
+  readonly fanCurrent: ReadonlySignal<boolean>;
 }

@@ -4,7 +4,6 @@
 import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector3 } from "three";
 import { COLORS } from "../state/palette";
 import type { Result } from "../state/result";
-import { sameScene, type Scene } from "../state/scene";
 import { makeLabel } from "./labels";
 import type { Stage } from "./stage";
 
@@ -32,14 +31,14 @@ export class CrossingView {
     this.group.visible = false;
   }
 
-  /** Show Python's point if the answer has one; dim it if it is late (store.late) for `scene`. */
-  update(result: Result | null, scene: Scene, late: boolean): void {
+  /** Show Python's point if the answer has one; dim it while it is late (store.late). */
+  update(result: Result | null, late: boolean): void {
     const point = result?.ok ? result.intersect.point : null;
     this.group.visible = point !== null;
     if (!result?.ok || point === null) return;
     this.point.fromArray(point);
     this.dot.visible = result.intersect.status === "inside";
-    const opacity = late && !sameScene(result.scene, scene) ? STALE_OPACITY : 1;
+    const opacity = late ? STALE_OPACITY : 1;
     this.ringMaterial.opacity = opacity;
     this.dotMaterial.opacity = opacity;
     const stale = String(opacity < 1);

@@ -1,16 +1,18 @@
-// Pointer handling (mouse, touch, pen): dragging a handle writes the store's scene through
-// moveHandle; anything else is left to OrbitControls. Modes while dragging:
+// A drag controller for the handles, in the manner of three.js's DragControls: it owns its
+// raycaster and plane, follows the pointer (mouse, touch, pen) and reports drag start / move /
+// end / cancel; it never writes the scene (view/index.ts turns its events into actions).
+// Anything but a handle is left to OrbitControls. Modes while dragging:
 //   plain      in the plane through the handle facing the camera (the handle stays under the pointer)
 //   Shift/Alt  along the view direction (depth), driven by vertical pointer motion
 //   X / Y / Z  along that world axis through the drag's start (press again to release)
 //   Escape     cancels the drag, putting the handle back
+// Its keys are registered in the page's one shortcut registry, active only while dragging.
 import { Plane, Raycaster, Vector2, Vector3 } from "three";
-import type { HandleName, Scene, Vec3 } from "../state/scene";
-import { isLocked } from "../state/lock";
-import type { Store } from "../state/store";
+import { addShortcut } from "../inputs/shortcuts";
+import type { HandleName, Vec3 } from "../state/scene";
 import type { DragGuide } from "./guide";
 import type { HandlesView } from "./handles";
-import { closestOnLineToRay, snappedMove, snapStep } from "./math";
+import { closestOnLineToRay, snapStep } from "./math";
 import type { Stage } from "./stage";
 
 type Mode = "plane" | "depth" | "axis";
@@ -20,19 +22,27 @@ const AXIS_KEYS: Record<string, Axis> = { x: 0, y: 1, z: 2 };
 /** World units of depth per pixel of vertical motion, relative to one pixel at the handle. */
 const DEPTH_GAIN = 1.5;
 
-export interface DragOptions {
-  stage: Stage;
-  store: Store;
-  handles: HandlesView;
-  guide: DragGuide;
+export interface DragEvents {
+  /** A drag of `name` may begin; false refuses it (a locked handle): the pointer does nothing. */
+  onStart(name: HandleName): boolean;
+  /** The handle is dragged to `position`; `step` is a rounding finer than one pixel there. */
+  onMove(name: HandleName, position: Vec3, step: number): void;
+  onEnd(name: HandleName): void;
+  /** Escape: the handle goes back to where the drag began. */
+  onCancel(name: HandleName): void;
   /** The handle under a hovering mouse or pen changed (null: none). */
   onHover(name: HandleName | null): void;
+}
+
+export interface DragOptions extends DragEvents {
+  stage: Stage;
+  handles: HandlesView;
+  guide: DragGuide;
 }
 
 interface ActiveDrag {
   pointerId: number;
   name: HandleName;
-  startScene: Scene;
   /** The handle's position at pointerdown. */
   start: Vector3;
   /** The pointer ray's origin and direction at pointerdown (for the axis mode's grab offset). */
@@ -55,7 +65,7 @@ interface ActiveDrag {
 }
 
 export function attachDrag(options: DragOptions): () => void {
-  const { stage, store, handles, guide, onHover } = options;
+  const { stage, handles, guide, onHover } = options;
   const root = stage.root;
   const raycaster = new Raycaster();
   const ndc = new Vector2();
@@ -71,11 +81,8 @@ export function attachDrag(options: DragOptions): () => void {
   let drag: ActiveDrag | null = null;
   let hovered: HandleName | null = null;
 
-  /** The handle under the pointer, unless it is locked (then the pointer orbits as on the background). */
-  function pick(event: PointerEvent): HandleName | null {
-    const name = handles.pick(stage, event.clientX, event.clientY, event.pointerType);
-    return name && !isLocked(store.settings.peek(), name) ? name : null;
-  }
+  const pick = (event: PointerEvent): HandleName | null =>
+    handles.pick(stage, event.clientX, event.clientY, event.pointerType);
 
   function setHover(name: HandleName | null): void {
     if (name === hovered) return;
@@ -139,9 +146,7 @@ export function attachDrag(options: DragOptions): () => void {
       next.copy(d.start).setComponent(d.axis ?? 0, d.start.getComponent(d.axis ?? 0) + (t - d.axisGrab));
     }
     next.toArray(position);
-    const scene = store.scene.peek();
-    const moved = snappedMove(scene, d.name, position as Vec3, snapStep(d.worldPerPixel));
-    if (moved !== scene) store.scene.value = moved;
+    options.onMove(d.name, [position[0], position[1], position[2]], snapStep(d.worldPerPixel));
     guide.showDrop(handles.position(d.name));
     stage.requestRender();
   }
@@ -163,12 +168,12 @@ export function attachDrag(options: DragOptions): () => void {
     if (!name) return; // the background: OrbitControls orbits, zooms and pans
     event.stopPropagation(); // capture phase on the root: the canvas (OrbitControls) never sees it
     event.preventDefault();
+    if (!options.onStart(name)) return; // refused (locked): neither a drag nor an orbit
     const start = handles.position(name).clone();
     pointerRay(null, event.clientX, event.clientY);
     drag = {
       pointerId: event.pointerId,
       name,
-      startScene: store.scene.peek(),
       start,
       startRayOrigin: raycaster.ray.origin.clone(),
       startRayDir: raycaster.ray.direction.clone(),
@@ -190,7 +195,6 @@ export function attachDrag(options: DragOptions): () => void {
     root.classList.add("rt-dragging");
     rebase(drag);
     guide.showDrop(start);
-    store.dragging.value = name;
     stage.requestRender();
   }
 
@@ -217,36 +221,49 @@ export function attachDrag(options: DragOptions): () => void {
     delete root.dataset.dragMode;
     guide.showAxis(null);
     guide.showDrop(null);
-    store.dragging.value = null;
+    options.onEnd(d.name);
     // After a touch drag nothing hovers; after a mouse drag the handle is still under the pointer.
     if (event?.pointerType === "touch") setHover(null);
     else root.style.cursor = hovered ? "grab" : "";
     stage.requestRender();
   }
 
-  function onKey(event: KeyboardEvent): void {
-    const d = drag;
-    if (!d) return;
-    const key = event.key.toLowerCase();
-    if (event.type === "keydown" && key === "escape") {
-      event.preventDefault();
-      store.scene.value = { ...store.scene.peek(), [d.name]: d.startScene[d.name] };
-      end();
-      return;
-    }
-    if (event.type === "keydown" && key in AXIS_KEYS && !event.repeat) {
-      event.preventDefault();
-      const axis = AXIS_KEYS[key]!;
-      if (d.axis === axis) setMode(d, event.shiftKey || event.altKey ? "depth" : "plane", null);
-      else setMode(d, "axis", axis);
-      follow(d);
-      return;
-    }
-    if (key === "shift" || key === "alt") {
-      event.preventDefault(); // Alt alone would focus the browser's menu bar
-      modifierMode(d, event.shiftKey || event.altKey);
-    }
-  }
+  const whileDragging = () => drag !== null;
+  const removeKeys = [
+    addShortcut({
+      keys: ["Escape"],
+      description: "Cancel the drag (the handle goes back)",
+      when: whileDragging,
+      run: () => {
+        const d = drag!;
+        options.onCancel(d.name);
+        end();
+      },
+    }),
+    addShortcut({
+      keys: ["x", "y", "z"],
+      description: "While dragging: move along that axis (again: release)",
+      when: whileDragging,
+      modifiers: "any",
+      run: (event) => {
+        if (event.repeat) return;
+        const d = drag!;
+        const axis = AXIS_KEYS[event.key.toLowerCase()]!;
+        if (d.axis === axis) setMode(d, event.shiftKey || event.altKey ? "depth" : "plane", null);
+        else setMode(d, "axis", axis);
+        follow(d);
+      },
+    }),
+    addShortcut({
+      keys: ["Shift", "Alt"],
+      description: "While dragging: move in depth",
+      when: whileDragging,
+      modifiers: "any",
+      keyup: true,
+      // preventDefault (by the registry): Alt alone would focus the browser's menu bar.
+      run: (event) => modifierMode(drag!, event.shiftKey || event.altKey),
+    }),
+  ];
 
   function onLeave(event: PointerEvent): void {
     if (!drag && event.pointerType !== "touch") setHover(null);
@@ -259,8 +276,6 @@ export function attachDrag(options: DragOptions): () => void {
   root.addEventListener("pointercancel", cancel);
   root.addEventListener("lostpointercapture", cancel);
   root.addEventListener("pointerleave", onLeave);
-  window.addEventListener("keydown", onKey);
-  window.addEventListener("keyup", onKey);
 
   return () => {
     end();
@@ -270,7 +285,6 @@ export function attachDrag(options: DragOptions): () => void {
     root.removeEventListener("pointercancel", cancel);
     root.removeEventListener("lostpointercapture", cancel);
     root.removeEventListener("pointerleave", onLeave);
-    window.removeEventListener("keydown", onKey);
-    window.removeEventListener("keyup", onKey);
+    for (const remove of removeKeys) remove();
   };
 }

@@ -4,7 +4,7 @@
 import { effect } from "@preact/signals-core";
 import { FAN_CODES, type FanCode } from "../state/fan";
 import { MAX_RAYS } from "../state/settings";
-import { sameScene } from "../state/scene";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import { FAN_COLORS } from "./fan";
 
@@ -16,7 +16,7 @@ const ROWS: { code: FanCode; text: string; testid: string }[] = [
   { code: "parallel", text: "parallel to the plane", testid: "parallel" },
 ];
 
-export function mountFanLegend(root: HTMLElement, store: Store): () => void {
+export function mountFanLegend(root: HTMLElement, store: Store, actions: Actions): () => void {
   const box = document.createElement("div");
   box.className = "rt-fan-legend";
   box.dataset.testid = "fan";
@@ -34,11 +34,7 @@ export function mountFanLegend(root: HTMLElement, store: Store): () => void {
   label.append(input);
   input.addEventListener("change", () => {
     const n = Math.round(Number(input.value));
-    if (!Number.isFinite(n) || n < 1 || n > MAX_RAYS) {
-      input.value = String(store.settings.peek().rays);
-      return;
-    }
-    store.settings.value = { ...store.settings.peek(), rays: n };
+    if (!actions.setRays(n).ok) input.value = String(store.settings.peek().rays);
   });
 
   const list = document.createElement("ul");
@@ -73,7 +69,7 @@ export function mountFanLegend(root: HTMLElement, store: Store): () => void {
     box.hidden = !on;
     if (document.activeElement !== input) input.value = String(store.settings.value.rays);
     const fan = store.fan.value;
-    const current = fan !== null && sameScene(fan.scene, store.scene.value) && fan.count === store.settings.value.rays;
+    const current = store.fanCurrent.value;
     box.dataset.current = String(current);
     box.dataset.count = fan ? String(fan.count) : "";
     box.dataset.scene = fan ? JSON.stringify(fan.scene) : "";

@@ -5,7 +5,6 @@
 import { BufferAttribute, BufferGeometry, Color, Group, Points, PointsMaterial } from "three";
 import type { FanResult } from "../state/fan";
 import { COLORS } from "../state/palette";
-import { sameScene, type Scene } from "../state/scene";
 
 /** Colour per code, in FAN_CODES order (parallel/degenerate rays have no point to draw). */
 export const FAN_COLORS = [COLORS.fanInside, COLORS.fanU, COLORS.fanV, COLORS.fanSum] as const;
@@ -72,7 +71,7 @@ export class FanView {
     this.group.visible = false;
   }
 
-  update(fan: FanResult | null, scene: Scene): void {
+  update(fan: FanResult | null, current: boolean): void {
     this.group.visible = fan !== null;
     if (!fan) return;
     const a = this.ahead.reserve(fan.count);
@@ -94,7 +93,6 @@ export class FanView {
     }
     this.ahead.commit(na);
     this.behind.commit(nb);
-    const current = sameScene(fan.scene, scene);
     this.ahead.material.opacity = current ? 1 : STALE_OPACITY;
   }
 

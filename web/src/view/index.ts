@@ -1,9 +1,10 @@
 // mountView: the three.js view of the triangle, the ray and the crossing point. It only reads
-// the store (scene, result, dragging) and redraws; a drag writes store.scene through moveHandle.
+// the store (scene, result, dragging) and redraws; the drag controller's events become actions.
 import "./view.css";
 import { effect, signal } from "@preact/signals-core";
 import { Vector3 } from "three";
 import { HANDLE_NAMES, handlePosition, type HandleName, type Scene, type Vec3 } from "../state/scene";
+import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import { CrossingView } from "./crossing";
 import { attachDrag } from "./drag";
@@ -11,7 +12,7 @@ import { createGrid } from "./grid";
 import { DragGuide } from "./guide";
 import { HandlesView } from "./handles";
 import { createHint } from "./hint";
-import { boundingSphere, fitDistance } from "./math";
+import { boundingSphere, draggedValue, fitDistance } from "./math";
 import { NormalView } from "./normal";
 import { RayView } from "./ray";
 import type { Quality } from "./quality";
@@ -50,7 +51,12 @@ export interface ViewOptions {
   look?: ReadonlySignal<ViewLook>;
 }
 
-export function mountView(container: HTMLElement, store: Store, options: ViewOptions = {}): ViewHandle {
+export function mountView(
+  container: HTMLElement,
+  store: Store,
+  actions: Actions,
+  options: ViewOptions = {},
+): ViewHandle {
   if (getComputedStyle(container).position === "static") container.style.position = "relative";
   const stage = createStage(container);
   const triangle = new TriangleView();
@@ -88,7 +94,7 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
       stage.requestRender();
     }),
     effect(() => {
-      crossing.update(store.result.value, store.scene.value, store.late.value);
+      crossing.update(store.result.value, store.late.value);
       // Distance mode: the ray is r = n̂ (drawn from Python's foot), not the scene's r.
       const distanceMode = store.settings.value.mode === "distance";
       distance.update(store.result.value, distanceMode && answerShown.value);
@@ -98,10 +104,10 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
       stage.requestRender();
     }),
     effect(() => {
-      fan.update(store.fan.value, store.scene.value);
+      fan.update(store.fan.value, store.fanCurrent.value);
       stage.requestRender();
     }),
-    mountFanLegend(stage.root, store),
+    mountFanLegend(stage.root, store, actions),
     effect(() => stage.setMoving(store.dragging.value !== null)),
     effect(() => {
       const active = store.dragging.value ?? hovered.value;
@@ -115,7 +121,17 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
     }),
   ];
 
-  const detachDrag = attachDrag({ stage, store, handles, guide, onHover: (name) => (hovered.value = name) });
+  const detachDrag = attachDrag({
+    stage,
+    handles,
+    guide,
+    onStart: (name) => actions.startDrag(name).ok,
+    onMove: (name, position, step) =>
+      actions.setHandle(name, draggedValue(store.scene.peek(), name, position, step), "user", false),
+    onEnd: () => actions.endDrag(),
+    onCancel: () => actions.cancelDrag(),
+    onHover: (name) => (hovered.value = name),
+  });
 
   function frame(scene: Scene): void {
     const { center, radius } = boundingSphere(HANDLE_NAMES.map((name) => handlePosition(scene, name)));

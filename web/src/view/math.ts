@@ -1,6 +1,7 @@
 // Pure helpers of the view (no three.js, no DOM), so they are unit-tested in
 // tests/unit/view-math.test.ts. None of them is the intersection: the answer comes from Python.
-import { moveHandle, type HandleName, type Scene, type Vec3 } from "../state/scene";
+import { snapMoved } from "../state/precision";
+import { valueAtPosition, type HandleName, type Scene, type Vec3 } from "../state/scene";
 
 /**
  * The parameter t of the point L(t) = lineOrigin + t·lineDir on a line that is closest to a ray
@@ -58,15 +59,6 @@ export function boundingSphere(points: readonly Vec3[]): { center: Vec3; radius:
   return { center, radius: Math.max(radius, 0.5) };
 }
 
-/** A dragged coordinate, rounded to a step (default 0.001) so links and panels stay readable. */
-export function roundTo(x: number, step = 1e-3): number {
-  const r = Math.round(x / step) * step;
-  // Re-parse through a fixed number of decimals so 0.1 + 0.2 style noise never reaches the hash.
-  const decimals = Math.max(0, Math.min(12, Math.ceil(-Math.log10(step))));
-  const y = Number(r.toFixed(decimals));
-  return Object.is(y, -0) ? 0 : y;
-}
-
 /**
  * A readable length for the displayed normal: half the square root of |n| (|n| is twice the
  * triangle's area, so this scales like an edge), or 0 when the triangle is degenerate.
@@ -87,26 +79,17 @@ export const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] -
 export const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
 /**
- * The scene after a drag moves `name` to `position` (through moveHandle), with the changed
- * coordinates of the moved value rounded to `step` — the position for v1 v2 v3 P, the direction
- * for the tip r — so links stay short and free of float noise like 0.09999999999999998.
- * Coordinates that did not really change (within 1e-9) keep their exact old value.
+ * The value a drag of `name` to `position` stands for (the point itself, or r for the ray's
+ * tip), with the coordinates that moved rounded to `step`, so links stay short and free of float
+ * noise like 0.09999999999999998; coordinates that did not move keep their exact old value.
+ * Whether the value is allowed (r ≠ 0, locks) is the actions' business.
  */
-export function snappedMove(scene: Scene, name: HandleName, position: Vec3, step: number): Scene {
-  const next = moveHandle(scene, name, position);
-  if (next === scene) return scene;
-  const before = scene[name];
-  const after = next[name];
-  const snapped = after.map((x, i) => {
-    const old = before[i]!;
-    return Math.abs(x - old) <= 1e-9 * (1 + Math.abs(old)) ? old : roundTo(x, step);
-  }) as unknown as Vec3;
-  if (name === "r" && snapped.every((x) => x === 0)) return scene;
-  return { ...next, [name]: snapped };
+export function draggedValue(scene: Scene, name: HandleName, position: Vec3, step: number): Vec3 {
+  return snapMoved(scene[name], valueAtPosition(scene, name, position), step);
 }
 
 /** A rounding step of one decade at or below `worldPerPixel`: finer than a pixel, never noisy. */
 export function snapStep(worldPerPixel: number): number {
   if (!(worldPerPixel > 0) || !Number.isFinite(worldPerPixel)) return 1e-3;
-  return 10 ** Math.max(-9, Math.min(0, Math.floor(Math.log10(worldPerPixel))));
+  return 10 ** Math.floor(Math.log10(worldPerPixel));
 }

@@ -1,6 +1,6 @@
 // The benchmark's JavaScript baseline (npm run bench, js_rays_per_s): the same fan of rays the
 // worker solves with numpy, intersected one by one with three.js's Ray.intersectTriangle on the
-// main thread. Not used by the app itself; reached through window.__raytri.bench.
+// main thread. Not used by the app itself; reached through window.__raytri.bench (debug/hooks.ts).
 import { Ray, Vector3 } from "three";
 import { fanRays } from "../state/fan";
 import type { Scene } from "../state/scene";

@@ -1,0 +1,156 @@
+// The actions: one rule for every scene that arrives, locks enforced by source, step → mode.
+import { describe, expect, it } from "vitest";
+import { CASES } from "../../web/src/cases/cases";
+import { parseInbound } from "../../web/src/embed/messages";
+import { STEPS } from "../../web/src/lesson/steps";
+import { createApp } from "../../web/src/state/actions";
+import { parseHash } from "../../web/src/state/hash";
+import { DEFAULT_SCENE, sameScene, type HandleName, type Scene } from "../../web/src/state/scene";
+import { DEFAULT_SETTINGS, type Settings } from "../../web/src/state/settings";
+import { STEP_MODES } from "../../web/src/state/steps";
+
+const app = (settings: Partial<Settings> = {}, scene: Scene = DEFAULT_SCENE) =>
+  createApp({ scene, settings: { ...DEFAULT_SETTINGS, ...settings }, problems: [] });
+const ALL: HandleName[] = ["v1", "v2", "v3", "P", "r"];
+
+// Holes, non-numbers, wrong lengths, non-finite and out-of-range values, the zero direction.
+// eslint-disable-next-line no-sparse-arrays
+const BAD_VALUES: unknown[] = [
+  [0.5, , 1.5],
+  [1, 2],
+  [1, 2, 3, 4],
+  [1, "2", 3],
+  [NaN, 0, 0],
+  [0, Infinity, 0],
+  [1e301, 0, 0],
+  null,
+  "1,2,3",
+  { 0: 1, 1: 2, 2: 3, length: 3 },
+];
+
+describe("every way a scene arrives refuses the same bad values", () => {
+  it.each(BAD_VALUES.map((v, i) => [i, v]))("bad value #%i", (_i, value) => {
+    // the embedding page
+    expect(parseInbound({ type: "raytri:set", scene: { P: value } })).toMatchObject({ ignored: "bad" });
+    // typed, dragged, keyed (setHandle), and a whole scene (a case, the exercise)
+    const a = app();
+    expect(a.actions.setHandle("P", value).ok).toBe(false);
+    expect(a.actions.setScene({ ...DEFAULT_SCENE, P: value }).ok).toBe(false);
+    expect(a.actions.openCase({ ...CASES[0]!, scene: { ...DEFAULT_SCENE, P: value } as unknown as Scene }).ok).toBe(
+      false,
+    );
+    expect(a.store.scene.value).toEqual(DEFAULT_SCENE);
+    expect(a.store.notices.value.length).toBeGreaterThan(0);
+  });
+
+  it("a link (text) refuses holes, words and wrong lengths with the same rule", () => {
+    for (const text of ["0.5,,1.5", "1,2", "1,2,3,4", "1,x,3", "NaN,0,0", "0,Infinity,0", "1e301,0,0"]) {
+      const parsed = parseHash(`#P=${text}`);
+      expect(parsed.scene.P).toEqual(DEFAULT_SCENE.P);
+      expect(parsed.problems[0]).toMatch(/^P /);
+    }
+    expect(parseHash("#r=0,0,0").problems[0]).toMatch(/r = \(0, 0, 0\) is no direction/);
+  });
+
+  it("r = (0, 0, 0) is refused everywhere", () => {
+    const a = app();
+    expect(a.actions.setHandle("r", [0, 0, 0]).ok).toBe(false);
+    expect(parseInbound({ type: "raytri:set", scene: { r: [0, 0, 0] } })).toMatchObject({ ignored: "bad" });
+  });
+
+  it("stores −0 as 0", () => {
+    const a = app();
+    a.actions.setHandle("P", [-0, 1, 2]);
+    expect(Object.is(a.store.scene.value.P[0], 0)).toBe(true);
+  });
+});
+
+describe("locks", () => {
+  it("refuse every user path and say why", () => {
+    const a = app({ lock: ALL });
+    const outcomes = [
+      a.actions.setHandle("P", [1, 1, 1]),
+      a.actions.setScene({ v1: [1, 0, 0] }),
+      a.actions.swapV2V3(),
+      a.actions.openCase(CASES.find((c) => !sameScene(c.scene, DEFAULT_SCENE))!),
+      a.actions.dealExercise({ ...DEFAULT_SCENE, P: [0.2, 0.2, 2] }),
+      a.actions.startDrag("v2"),
+    ];
+    for (const o of outcomes)
+      expect(o).toMatchObject({ ok: false, reason: expect.stringMatching(/fixed by this page/) });
+    expect(a.store.scene.value).toEqual(DEFAULT_SCENE);
+    expect(a.store.dragging.value).toBeNull();
+    expect(a.store.notices.value.join(" ")).toMatch(/fixed by this page/);
+  });
+
+  it("a locked handle that does not change is no refusal; an unlocked one still moves", () => {
+    const a = app({ lock: ["P"] });
+    expect(a.actions.setScene({ P: DEFAULT_SCENE.P, v1: [0, 0, 1] }).ok).toBe(true);
+    expect(a.store.scene.value.v1).toEqual([0, 0, 1]);
+    expect(a.actions.setHandle("P", [1, 2, 3]).ok).toBe(false);
+  });
+
+  it("a pasted link keeps the locked handles and the lock itself", () => {
+    const a = app({ lock: ["P"], embed: true });
+    a.actions.applyLink(parseHash("#P=9,9,9&v1=1,1,0&lock=&embed=0&mode=distance"));
+    expect(a.store.scene.value.P).toEqual(DEFAULT_SCENE.P);
+    expect(a.store.scene.value.v1).toEqual([1, 1, 0]);
+    expect(a.store.settings.value).toMatchObject({ lock: ["P"], embed: true, mode: "distance" });
+    expect(a.store.notices.value.join(" ")).toMatch(/P is fixed by this page/);
+  });
+
+  it("the embedding page may move locked handles", () => {
+    const a = app({ lock: ALL });
+    expect(a.actions.setScene({ P: [1, 1, 1] }, "page").ok).toBe(true);
+    expect(a.store.scene.value.P).toEqual([1, 1, 1]);
+  });
+});
+
+describe("the walkthrough's step brings its mode", () => {
+  it("STEP_MODES matches the steps", () => {
+    expect(STEPS.map((s) => s.mode)).toEqual(STEP_MODES);
+  });
+
+  it("goToStep opens the step with its mode, except in fan mode; a link's step does too", () => {
+    const a = app();
+    a.actions.goToStep(STEP_MODES.indexOf("distance"));
+    expect(a.store.settings.value).toMatchObject({ mode: "distance" });
+    a.actions.goToStep(-5);
+    expect(a.store.settings.value).toMatchObject({ step: 0, mode: "ray" });
+    a.actions.setMode("fan");
+    a.actions.goToStep(99);
+    expect(a.store.settings.value).toMatchObject({ step: STEP_MODES.length - 1, mode: "fan" });
+    a.actions.closeWalkthrough();
+    expect(a.store.settings.value.step).toBeNull();
+    expect(app({ step: 12 }).store.settings.value.mode).toBe("distance");
+  });
+});
+
+describe("drags", () => {
+  it("Escape puts the handle back where the drag began", () => {
+    const a = app();
+    a.actions.startDrag("v2");
+    a.actions.setHandle("v2", [3, 0, 0]);
+    a.actions.setHandle("v2", [4, 0, 0]);
+    expect(a.store.dragging.value).toBe("v2");
+    a.actions.cancelDrag();
+    expect(a.store.scene.value.v2).toEqual(DEFAULT_SCENE.v2);
+    expect(a.store.dragging.value).toBeNull();
+  });
+
+  it("notices are said once each, and dismissed", () => {
+    const a = app({ lock: ["P"] });
+    for (let i = 0; i < 5; i++) a.actions.startDrag("P");
+    expect(a.store.notices.value).toHaveLength(1);
+    a.actions.dismissNotices();
+    expect(a.store.notices.value).toEqual([]);
+  });
+
+  it("the ray count is checked", () => {
+    const a = app();
+    expect(a.actions.setRays(0).ok).toBe(false);
+    expect(a.actions.setRays(2.5).ok).toBe(false);
+    expect(a.actions.setRays(500).ok).toBe(true);
+    expect(a.store.settings.value.rays).toBe(500);
+  });
+});

@@ -1,0 +1,225 @@
+// The one way in. Every change to the scene, the settings or what Python answered goes through
+// these named actions: each validates its input once (state/scene.ts's checkVec3 rule), knows
+// where it came from and enforces the page's locks there, and derives the walkthrough's mode
+// from its step in one place. Everything else reads the Store's signals.
+import { batch, computed, effect, signal } from "@preact/signals-core";
+import type { FanResult } from "./fan";
+import type { ParsedHash } from "./hash";
+import { isLocked } from "./lock";
+import type { EngineState, Result } from "./result";
+import { checkScenePatch, sameScene, sameVec3, type HandleName, type Scene } from "./scene";
+import { MAX_RAYS, sameSettings, type Mode, type Settings, type Theme } from "./settings";
+import { clampStep, STEP_MODES } from "./steps";
+import type { Store } from "./store";
+
+/**
+ * Who asks for a change. "user": the student (drag, keys, typing, buttons) — locked handles
+ * are refused. "link": a link pasted or a back/forward — locked handles keep their values.
+ * "page": the embedding page (raytri:set), which chose the locks and may move locked handles.
+ */
+export type Source = "user" | "link" | "page";
+
+export type Outcome = { ok: true } | { ok: false; reason: string };
+
+/** A case of the gallery, as the actions need it. */
+export interface CaseScene {
+  name: string;
+  title: string;
+  mode: Exclude<Mode, "fan">;
+  scene: Scene;
+}
+
+export interface Actions {
+  /** Sets one handle's value (for r: the direction). A drag, the arrow keys, the (u, v) dot. */
+  setHandle(name: HandleName, value: unknown, source?: Source, say?: boolean): Outcome;
+  /** Sets some or all handles at once: typed coordinates, the embedding page, a link. */
+  setScene(patch: unknown, source?: Source): Outcome;
+  swapV2V3(): Outcome;
+  openCase(c: CaseScene): Outcome;
+  /** A new hidden scene for the exercise (ray mode, walkthrough closed). */
+  dealExercise(scene: Scene): Outcome;
+  /** A link that arrived after start (a pasted hash, back/forward). */
+  applyLink(parsed: ParsedHash): void;
+  setMode(mode: Mode): void;
+  /** Opens the walkthrough at step n (clamped) with that step's mode. */
+  goToStep(n: number): void;
+  closeWalkthrough(): void;
+  setRays(n: unknown): Outcome;
+  togglePresent(): void;
+  setTheme(theme: Theme | null): void;
+  /** A drag of `name` begins; refused (with a notice) when the handle is locked. */
+  startDrag(name: HandleName): Outcome;
+  endDrag(): void;
+  /** Ends the drag and puts the handle back where it was when the drag began (Escape). */
+  cancelDrag(): void;
+  notify(message: string): void;
+  dismissNotices(): void;
+  // What the solver client reports.
+  setEngine(state: EngineState): void;
+  receiveResult(result: Result): void;
+  receiveFan(fan: FanResult | null): void;
+}
+
+export interface App {
+  store: Store;
+  actions: Actions;
+  dispose(): void;
+}
+
+/** How long an answer may trail the scene before the panels say "updating". */
+export const LATE_MS = 150;
+
+const MAX_NOTICES = 6;
+
+/** The settings with the walkthrough at `step` (null: closed): the step brings its mode along. */
+export function withStep(settings: Settings, step: number | null): Settings {
+  if (step === null) return settings.step === null ? settings : { ...settings, step: null };
+  const n = clampStep(step);
+  const mode = settings.mode === "fan" ? "fan" : STEP_MODES[n]!;
+  return settings.step === n && settings.mode === mode ? settings : { ...settings, step: n, mode };
+}
+
+const capital = (s: string): string => s.charAt(0).toUpperCase() + s.slice(1);
+
+const listNames = (names: readonly string[]): string =>
+  names.length === 1 ? names[0]! : `${names.slice(0, -1).join(", ")} and ${names[names.length - 1]}`;
+
+export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "problems">, lateMs = LATE_MS): App {
+  const scene = signal<Scene>(initial.scene);
+  const settings = signal<Settings>(withStep(initial.settings, initial.settings.step));
+  const result = signal<Result | null>(null);
+  const engine = signal<EngineState>({ state: "loading", stage: "Starting Python…", progress: 0 });
+  const notices = signal<readonly string[]>(initial.problems);
+  const dragging = signal<HandleName | null>(null);
+  const fan = signal<FanResult | null>(null);
+  const late = signal(false);
+  const current = computed(() => result.value !== null && sameScene(result.value.scene, scene.value));
+  const fanCurrent = computed(
+    () => fan.value !== null && sameScene(fan.value.scene, scene.value) && fan.value.count === settings.value.rays,
+  );
+  let dragStart: Scene | null = null;
+
+  const writeSettings = (next: Settings) => {
+    if (!sameSettings(next, settings.peek())) settings.value = next;
+  };
+  const refuse = (reason: string, say = true): Outcome => {
+    if (say) actions.notify(reason);
+    return { ok: false, reason };
+  };
+
+  function apply(patch: unknown, source: Source, what: string, say = source !== "page"): Outcome {
+    const checked = checkScenePatch(patch);
+    if (typeof checked === "string") return refuse(`${capital(what)} was refused: ${checked}.`, say);
+    const before = scene.peek();
+    const locked = (Object.keys(checked) as HandleName[]).filter(
+      (name) => source !== "page" && isLocked(settings.peek(), name) && !sameVec3(checked[name]!, before[name]),
+    );
+    if (locked.length > 0 && source === "user")
+      return refuse(
+        `${listNames(locked)} ${locked.length === 1 ? "is" : "are"} fixed by this page: ${what} was not applied.`,
+        say,
+      );
+    if (locked.length > 0) {
+      for (const name of locked) delete checked[name];
+      actions.notify(`${listNames(locked)} ${locked.length === 1 ? "is" : "are"} fixed by this page: kept as it was.`);
+    }
+    const next = { ...before, ...checked };
+    if (!sameScene(next, before)) scene.value = next;
+    return { ok: true };
+  }
+
+  const actions: Actions = {
+    setHandle: (name, value, source = "user", say) => apply({ [name]: value }, source, `moving ${name}`, say),
+    setScene: (patch, source = "user") => apply(patch, source, source === "page" ? "the page's scene" : "the scene"),
+    swapV2V3() {
+      const s = scene.peek();
+      return apply({ v2: s.v3, v3: s.v2 }, "user", "swapping v2 and v3");
+    },
+    openCase(c) {
+      return batch(() => {
+        const outcome = apply(c.scene, "user", `the case “${c.title}”`);
+        if (outcome.ok) writeSettings({ ...settings.peek(), mode: c.mode, preset: c.name, step: null });
+        return outcome;
+      });
+    },
+    dealExercise(next) {
+      return batch(() => {
+        const outcome = apply(next, "user", "a new exercise scene");
+        if (outcome.ok) writeSettings({ ...settings.peek(), mode: "ray", step: null, preset: null });
+        return outcome;
+      });
+    },
+    applyLink(parsed) {
+      batch(() => {
+        notices.value = parsed.problems.slice(0, MAX_NOTICES);
+        apply(parsed.scene, "link", "the link's scene");
+        // What the embedding page chose at start (locks, the parent's origin, embed) stays.
+        const { lock, origin, embed } = settings.peek();
+        writeSettings(withStep({ ...parsed.settings, lock, origin, embed }, parsed.settings.step));
+      });
+    },
+    setMode(mode) {
+      if (settings.peek().mode !== mode) writeSettings({ ...settings.peek(), mode });
+    },
+    goToStep: (n) => writeSettings(withStep(settings.peek(), n)),
+    closeWalkthrough: () => writeSettings(withStep(settings.peek(), null)),
+    setRays(n) {
+      if (typeof n !== "number" || !Number.isInteger(n) || n < 1 || n > MAX_RAYS)
+        return refuse(`Rays N must be a whole number from 1 to ${MAX_RAYS.toLocaleString("en-US")}.`);
+      writeSettings({ ...settings.peek(), rays: n });
+      return { ok: true };
+    },
+    togglePresent: () => writeSettings({ ...settings.peek(), present: !settings.peek().present }),
+    setTheme: (theme) => writeSettings({ ...settings.peek(), theme }),
+    startDrag(name) {
+      if (isLocked(settings.peek(), name)) return refuse(`${name} is fixed by this page and cannot be moved.`);
+      dragStart = scene.peek();
+      dragging.value = name;
+      return { ok: true };
+    },
+    endDrag() {
+      dragStart = null;
+      dragging.value = null;
+    },
+    cancelDrag() {
+      const name = dragging.peek();
+      if (name && dragStart) apply({ [name]: dragStart[name] }, "user", `moving ${name}`);
+      actions.endDrag();
+    },
+    notify(message) {
+      const list = notices.peek();
+      if (!list.includes(message)) notices.value = [...list, message].slice(-MAX_NOTICES);
+    },
+    dismissNotices: () => (notices.value = []),
+    setEngine: (state) => (engine.value = state),
+    receiveResult: (answer) => (result.value = answer),
+    receiveFan: (answer) => (fan.value = answer),
+  };
+
+  // "late" waits LATE_MS before it marks an answer that trails the scene: every drag has a frame
+  // or two of that, and marking each would flicker and restyle the panels twice a frame.
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  const stopLate = effect(() => {
+    const behind = result.value !== null && !current.value;
+    if (!behind) {
+      if (timer !== null) clearTimeout(timer);
+      timer = null;
+      late.value = false;
+    } else if (timer === null && !late.peek()) {
+      timer = setTimeout(() => {
+        timer = null;
+        late.value = true;
+      }, lateMs);
+    }
+  });
+
+  const store: Store = { scene, settings, result, engine, current, late, notices, dragging, fan, fanCurrent };
+  return {
+    store,
+    actions,
+    dispose() {
+      if (timer !== null) clearTimeout(timer);
+      stopLate();
+    },
+  };
+}
