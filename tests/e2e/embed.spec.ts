@@ -149,6 +149,18 @@ test("locked handles cannot be dragged in the iframe; P and r can", async ({ pag
   expect((await frameScene(frame)).P).not.toEqual(before.P);
 });
 
+test("the embedding page may set a handle it locked", async ({ page }) => {
+  await page.goto(`${EXAMPLE}&options=${encodeURIComponent("embed=1&lock=v1,v2,v3,P,r")}`);
+  await expect(page.getByTestId("ready")).toHaveText("Python ready", { timeout: 60_000 });
+  const frame = await appFrame(page);
+  await page.getByLabel("x").fill("0.75");
+  await page.getByLabel("y").fill("0.25");
+  await page.getByLabel("z").fill("3");
+  await page.getByTestId("send").click();
+  await expect.poll(async () => (await frameScene(frame)).P).toEqual([0.75, 0.25, 3]);
+  await expect(page.getByTestId("alpha")).toHaveAttribute("data-scene", /"P":\[0.75,0.25,3\]/);
+});
+
 test("locked handles refuse the keyboard and typed coordinates too", async ({ page }) => {
   await openApp(page, "#lock=v1,v2,v3");
   await page.getByTestId("handle-v1").focus();
