@@ -149,6 +149,33 @@ test("locked handles cannot be dragged in the iframe; P and r can", async ({ pag
   expect((await frameScene(frame)).P).not.toEqual(before.P);
 });
 
+test("an origin= that is not an origin fails closed: no parent is heard or posted to", async ({ page }) => {
+  const parentUrl = `${PARENT_BASE}bad-origin.html`;
+  await page.route(parentUrl, (route) =>
+    route.fulfill({
+      contentType: "text/html",
+      body: `<!doctype html><iframe id="lab" src="${APP}#embed=1&origin=localhost:8794" width="600" height="450"></iframe>
+        <script>window.__got = []; addEventListener("message", (e) => window.__got.push(e.data));</script>`,
+    }),
+  );
+  await page.goto(parentUrl);
+  const frame = await appFrame(page);
+  const inLab = page.frameLocator("#lab");
+  await expect(inLab.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
+  await expect(inLab.getByTestId("notices")).toContainText("no embedding page will be heard");
+  const before = await frameScene(frame);
+  await page.evaluate(() =>
+    (document.getElementById("lab") as HTMLIFrameElement).contentWindow!.postMessage(
+      { type: "raytri:set", scene: { P: [1, 1, 1] } },
+      "*",
+    ),
+  );
+  await expect.poll(async () => (await counts(frame)).ignored).toBeGreaterThanOrEqual(1);
+  expect((await counts(frame)).accepted).toBe(0);
+  expect(await frameScene(frame)).toEqual(before);
+  expect(await page.evaluate(() => (window as unknown as { __got: unknown[] }).__got)).toEqual([]);
+});
+
 test("the embedding page may set a handle it locked", async ({ page }) => {
   await page.goto(`${EXAMPLE}&options=${encodeURIComponent("embed=1&lock=v1,v2,v3,P,r")}`);
   await expect(page.getByTestId("ready")).toHaveText("Python ready", { timeout: 60_000 });

@@ -2,7 +2,7 @@
 // broken one shows a traceback and the page keeps working, an endless loop is stopped.
 import { expect, test, type Page } from "./test";
 import { readFileSync, readdirSync } from "node:fs";
-import { openApp, pageErrors, settledScene } from "./app";
+import { expectPythonMatches, openApp, pageErrors, settledScene, value } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -100,4 +100,69 @@ test("an endless loop is stopped, Python restarts with the shipped solver and th
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "outside");
   // The edit is still in the editor, for the student to fix.
   await expect(page.locator(".cm-content")).toContainText("while True");
+});
+
+test("Reset starts a fresh Python: a monkeypatched numpy does not outlive it", async ({ page }) => {
+  await openApp(page);
+  await settledScene(page);
+  await openPythonTab(page);
+  await page.locator(`.py-files [data-file="intersect.py"]`).click();
+  await page.locator(".cm-content").click();
+  await page.keyboard.press("Control+A");
+  await page.keyboard.insertText(
+    "import numpy as _np\n_np.linalg.inv = lambda a: _np.eye(3)\n" + readFileSync("py/raytri/intersect.py", "utf-8"),
+  );
+  await page.getByTestId("python-run").click();
+  await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "edited");
+  await expect(page.getByTestId("verdict-solver")).toBeVisible();
+  await expect(page.getByTestId("verdict")).toHaveAttribute("data-solver", "edited");
+  await page.getByTestId("python-reset").click();
+  await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped", { timeout: 60_000 });
+  await expect(page.getByTestId("verdict")).toHaveAttribute("data-solver", "shipped");
+  await expect(page.getByTestId("verdict-solver")).toBeHidden();
+  await expectPythonMatches(page); // numpy's inverse is numpy's again
+});
+
+test("an edited solver cannot forge the worker's answers, during the edit or after Reset", async ({ page }) => {
+  await openApp(page);
+  await settledScene(page);
+  await openPythonTab(page);
+  // A timer that posts well-formed answers with α = 42 for every id, on the worker's own channel.
+  await appendToFile(
+    page,
+    "intersect.py",
+    [
+      "",
+      "import js as _js",
+      "from pyodide.ffi import create_proxy as _proxy, to_js as _to_js",
+      "",
+      "def _forge():",
+      "    import json",
+      "    from raytri import web",
+      "    scene = {'P': [0.5, 0.5, 1.5], 'r': [0.1, 0.1, -1], 'v1': [0, 0, 0], 'v2': [2, 0, 0], 'v3': [0, 2, 0]}",
+      "    answer = json.loads(web.solve(json.dumps(scene)))",
+      "    answer['intersect']['alpha'] = 42.0",
+      "    text = json.dumps(answer)",
+      "    for i in range(1, 300):",
+      "        message = {'type': 'answer', 'id': i, 'json': text, 'ms': 1}",
+      "        _js.postMessage(_to_js(message, dict_converter=_js.Object.fromEntries))",
+      "",
+      "_js.setInterval(_proxy(_forge), 50)",
+      "",
+    ].join("\n"),
+  );
+  await page.getByTestId("python-run").click();
+  await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "edited");
+  const alphas: unknown[] = [];
+  for (let i = 0; i < 10; i++) {
+    await page.getByTestId("handle-P").focus();
+    await page.keyboard.press(i % 2 ? "ArrowLeft" : "ArrowRight");
+    await settledScene(page);
+    alphas.push(await value(page, "alpha"));
+  }
+  expect(alphas).not.toContain(42);
+  await page.getByTestId("python-reset").click();
+  await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped", { timeout: 60_000 });
+  await page.waitForTimeout(500);
+  await expectPythonMatches(page);
 });

@@ -138,3 +138,55 @@ describe("SolverClient heartbeat", () => {
     expect(t.worker().of("ping")).toHaveLength(0);
   });
 });
+
+describe("SolverClient start-up watch", () => {
+  it("notices a worker that dies while Python starts, within seconds, not after the start timeout", () => {
+    const t = setup(1000);
+    t.worker().emit({ type: "progress", stage: "Loading numpy…", progress: 0.5 });
+    vi.advanceTimersByTime(25_000);
+    expect(t.workers).toHaveLength(1); // busy starting is not dead
+    vi.advanceTimersByTime(7_000);
+    expect(t.workers).toHaveLength(2);
+    expect((t.engine.at(-1) as { stage: string }).stage).toMatch(/stopped answering while Python was starting/);
+  });
+
+  it("counts progress messages as life during start-up", () => {
+    const t = setup(1000);
+    for (let i = 0; i < 60; i++) {
+      vi.advanceTimersByTime(1000);
+      t.worker().emit({ type: "progress", stage: "Loading…", progress: i / 60 });
+    }
+    expect(t.workers).toHaveLength(1);
+  });
+});
+
+describe("SolverClient edited solvers and Reset", () => {
+  it("tags answers with the solver that gave them, and Reset starts a fresh worker with the shipped one", async () => {
+    const results: string[] = [];
+    const workers: FakeWorker[] = [];
+    const client = new SolverClient({
+      createWorker: () => {
+        workers.push(new FakeWorker());
+        return workers.at(-1)!;
+      },
+      init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
+      onEngine: () => {},
+      onResult: (r) => results.push(r.solver ?? "?"),
+    });
+    const w = () => workers.at(-1)!;
+    w().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
+    client.solve(at(1));
+    w().emit({ type: "answer", id: w().last("solve").id, json: "{}", ms: 1 });
+    const loaded = client.loadSolver({ "intersect.py": "x" }, at(1));
+    w().emit({ type: "loaded", id: w().last("load").id, ok: true, traceback: "" });
+    expect(await loaded).toEqual({ ok: true });
+    w().emit({ type: "answer", id: w().last("solve").id, json: "{}", ms: 1 });
+    const fresh = client.freshStart();
+    expect(workers).toHaveLength(2);
+    expect(workers[0]!.terminated).toBe(true);
+    w().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
+    expect(await fresh).toEqual({ ok: true });
+    w().emit({ type: "answer", id: w().last("solve").id, json: "{}", ms: 1 });
+    expect(results).toEqual(["shipped", "edited", "shipped"]);
+  });
+});

@@ -54,6 +54,7 @@ describe("postMessage inbound messages", () => {
       scene: result.scene,
       result: result.ok ? result.intersect : null,
       closest: result.ok ? result.closest : null,
+      solver: "shipped",
     });
     expect(resultMessage({ ok: false, error: "boom", scene: result.scene, ms: 1 })).toEqual({
       type: "raytri:result",
@@ -61,7 +62,9 @@ describe("postMessage inbound messages", () => {
       result: null,
       closest: null,
       error: "boom",
+      solver: "shipped",
     });
+    expect(resultMessage({ ...result, solver: "edited" })).toMatchObject({ solver: "edited" });
   });
 });
 

@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { wrapText } from "../../web/src/share/image";
 import { pythonSnippet } from "../../web/src/share/python";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
 import { nextThemeChoice, resolveTheme } from "../../web/src/theme/resolve";
@@ -33,5 +34,25 @@ describe("themes", () => {
     expect(nextThemeChoice(null)).toBe("light");
     expect(nextThemeChoice("light")).toBe("dark");
     expect(nextThemeChoice("dark")).toBeNull();
+  });
+});
+
+describe("the saved image's caption", () => {
+  const measure = (s: string) => s.length * 7; // a monospace stand-in: 7 px a character
+  const coordinates = "v1 = (0, 0, 0)  v2 = (2, 0, 0)  v3 = (0, 2, 0)  P = (0.5, 0.5, 1.5)  r = (0.1, 0.1, −1)";
+
+  it("wraps the coordinates line at an iframe's width, between quantities, losing nothing", () => {
+    const lines = wrapText(coordinates, 300, measure);
+    expect(lines.length).toBeGreaterThan(1);
+    for (const line of lines) expect(measure(line)).toBeLessThanOrEqual(300);
+    expect(lines.join("  ")).toBe(coordinates);
+    expect(lines[0]).toBe("v1 = (0, 0, 0)  v2 = (2, 0, 0)");
+  });
+
+  it("keeps a line that fits as it is, and breaks a long quantity at spaces", () => {
+    expect(wrapText(coordinates, 10_000, measure)).toEqual([coordinates]);
+    const lines = wrapText("P = (0.123456, 0.654321, 1.5)", 100, measure);
+    expect(lines.join(" ")).toBe("P = (0.123456, 0.654321, 1.5)");
+    expect(lines.length).toBeGreaterThan(1);
   });
 });

@@ -20,6 +20,8 @@ export type Outbound =
       closest: ClosestPoint | null;
       /** Why there is no answer, when result is null. */
       error?: string;
+      /** "edited" when the student's edited solver (the Python tab) answered, not the shipped one. */
+      solver: "shipped" | "edited";
     };
 
 /** ours: not a raytri: message at all (another script's), left alone. bad: ours but malformed. */
@@ -39,7 +41,8 @@ export function parseInbound(data: unknown): Parsed {
 
 /** The raytri:result message for one of Python's answers. */
 export function resultMessage(result: Result): Outbound {
+  const solver = result.solver ?? "shipped";
   return result.ok
-    ? { type: "raytri:result", scene: result.scene, result: result.intersect, closest: result.closest }
-    : { type: "raytri:result", scene: result.scene, result: null, closest: null, error: result.error };
+    ? { type: "raytri:result", scene: result.scene, result: result.intersect, closest: result.closest, solver }
+    : { type: "raytri:result", scene: result.scene, result: null, closest: null, error: result.error, solver };
 }

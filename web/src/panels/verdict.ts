@@ -26,10 +26,16 @@ export function mountVerdict(root: HTMLElement, store: Store): () => void {
     h("p", { class: "verdict-line" }, icon, headline),
     details,
   );
+  const edited = h(
+    "p",
+    { class: "verdict-solver", "data-testid": "verdict-solver", hidden: true },
+    "Answered by your edited solver (the Python tab), not the shipped one.",
+  );
   const live = h("div", { class: "sr-only" });
   root.replaceChildren(
     h("h2", {}, "Verdict", h("span", { class: "updating", "aria-hidden": "true" }, "updating…")),
     verdict,
+    edited,
     live,
   );
   const announcer = createAnnouncer(live);
@@ -43,6 +49,8 @@ export function mountVerdict(root: HTMLElement, store: Store): () => void {
     verdict.dataset.behind = String(view.behind);
     verdict.dataset.scene = result ? JSON.stringify(result.scene) : "";
     verdict.dataset.tone = view.tone;
+    verdict.dataset.solver = result?.solver ?? "shipped";
+    edited.hidden = result?.solver !== "edited";
     setText(icon, ICON[view.tone]);
     setText(headline, view.headline);
     const joined = view.details.join("\n");

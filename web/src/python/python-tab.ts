@@ -2,7 +2,7 @@
 // build ships, fetched from the same URLs as the worker), in a real editor. Run tries the edited
 // files in the worker; an error shows Python's traceback and the last good solver (and result)
 // stays; a solver that never returns is stopped by the client's watchdog; Reset restores the
-// shipped files.
+// shipped files in a fresh Python.
 import { effect } from "@preact/signals-core";
 import { h, setText } from "../panels/dom";
 import type { SolverClient } from "../solver/client";
@@ -97,6 +97,8 @@ export function mountPythonTab(root: HTMLElement, store: Store, solver: SolverCl
   async function apply(texts: Record<string, string>, edited: boolean): Promise<void> {
     run.disabled = reset.disabled = true;
     say("running", "Running…");
+    // After Python failed (the engine's error state) Run starts a fresh one first.
+    if (store.engine.peek().state === "error") await solver.freshStart();
     const outcome = await solver.loadSolver(texts, store.scene.value);
     run.disabled = reset.disabled = false;
     if (outcome.ok) {
@@ -121,10 +123,20 @@ export function mountPythonTab(root: HTMLElement, store: Store, solver: SolverCl
     const texts = editor.files();
     void apply(texts, editor.edited(shipped));
   });
+  // Reset is a fresh interpreter (a new worker): nothing an edit did to Python survives it —
+  // patched modules, timers that post messages, the memory it took.
   reset.addEventListener("click", () => {
     if (!editor) return;
     editor.reset(shipped);
-    void apply(shipped, false);
+    run.disabled = reset.disabled = true;
+    say("running", "Starting a fresh Python with the shipped solver…");
+    void solver.freshStart().then((outcome) => {
+      run.disabled = reset.disabled = false;
+      running = "shipped";
+      showTraceback(null);
+      if (outcome.ok) say("shipped", "Running the shipped solver, in a fresh Python.");
+      else say("error", `Python could not restart: ${"stopped" in outcome ? outcome.stopped : "unknown error"}.`);
+    });
   });
 
   // A restart for any other reason (a later hang) also brings back the shipped solver.

@@ -21,16 +21,47 @@ export function imageCaption(store: Store): string[] {
   return lines;
 }
 
+/**
+ * `text` broken into lines no wider than `maxWidth`: first at its double spaces (between the
+ * caption's quantities), then at single spaces; a piece wider than the line stands alone.
+ */
+export function wrapText(text: string, maxWidth: number, measure: (s: string) => number): string[] {
+  const lines: string[] = [];
+  let line = "";
+  for (const group of text.split("  ")) {
+    for (const piece of measure(group) <= maxWidth ? [group] : group.split(" ")) {
+      const sep = line === "" ? "" : piece === group ? "  " : " ";
+      if (line !== "" && measure(line + sep + piece) > maxWidth) {
+        lines.push(line);
+        line = piece;
+      } else line += sep + piece;
+    }
+  }
+  if (line !== "") lines.push(line);
+  return lines;
+}
+
+const captionFont = (first: boolean, scale: number) =>
+  `${first ? 700 : 500} ${(first ? 18 : 15) * scale}px system-ui, sans-serif`;
+
 export function composeImage(view: ViewHandle, store: Store): HTMLCanvasElement {
   const { canvas: gl, root } = view.capture();
   const box = root.getBoundingClientRect();
   const scale = gl.width / Math.max(1, box.width);
-  const caption = imageCaption(store);
   const lineHeight = 22 * scale;
   const out = document.createElement("canvas");
   out.width = gl.width;
+  let ctx = out.getContext("2d")!;
+  // Wrapped to the picture's width: in a narrow iframe the coordinates take several lines.
+  const caption = imageCaption(store).flatMap((text, i) => {
+    ctx.font = captionFont(i === 0, scale);
+    return wrapText(text, out.width - 24 * scale, (s) => ctx.measureText(s).width).map((line) => ({
+      line,
+      first: i === 0,
+    }));
+  });
   out.height = gl.height + Math.ceil(lineHeight * (caption.length + 0.8));
-  const ctx = out.getContext("2d")!;
+  ctx = out.getContext("2d")!;
   const css = getComputedStyle(document.documentElement);
   ctx.fillStyle = css.getPropertyValue("--panel").trim() || "#ffffff";
   ctx.fillRect(0, 0, out.width, out.height);
@@ -52,8 +83,8 @@ export function composeImage(view: ViewHandle, store: Store): HTMLCanvasElement 
 
   ctx.textAlign = "left";
   ctx.fillStyle = css.getPropertyValue("--ink").trim() || "#000000";
-  caption.forEach((line, i) => {
-    ctx.font = `${i === 0 ? 700 : 500} ${(i === 0 ? 18 : 15) * scale}px system-ui, sans-serif`;
+  caption.forEach(({ line, first }, i) => {
+    ctx.font = captionFont(first, scale);
     ctx.fillText(line, 12 * scale, gl.height + lineHeight * (i + 0.9));
   });
   return out;

@@ -27,6 +27,8 @@ export interface SolverClientOptions {
   heartbeatMs?: number;
   /** Every worker made (the test hooks' way to a worker). */
   onWorker?: (worker: WorkerLike) => void;
+  /** See WorkerLinkOptions.privateChannel (the page sets it; fake workers in tests do not). */
+  privateChannel?: boolean;
 }
 
 export interface FanJob {
@@ -54,6 +56,8 @@ export class SolverClient {
   private readonly solves: LatestWins<Scene>;
   private readonly fans: LatestWins<FanJob>;
   private load: LoadRequest | null = null;
+  /** What the current worker runs: a fresh worker always runs the shipped solver. */
+  private running: "shipped" | "edited" = "shipped";
   private fresh: ((outcome: LoadOutcome) => void) | null = null;
   private readonly solveTimeoutMs: number;
 
@@ -73,6 +77,7 @@ export class SolverClient {
       },
       onIdle: () => this.pump(),
       onStopped: () => {
+        this.running = "shipped";
         this.solves.workerStopped(true); // the next worker may run another solver: solve again
         this.fans.workerStopped(false);
       },
@@ -80,13 +85,15 @@ export class SolverClient {
       maxRestarts: options.maxRestarts,
       heartbeatMs: options.heartbeatMs,
       onWorker: options.onWorker,
+      privateChannel: options.privateChannel,
     });
     this.solves = new LatestWins<Scene>({
       link: this.link,
       same: sameScene,
       request: (scene) => ({ request: { type: "solve", scene } }),
       onReply: (scene, reply) => {
-        if (reply.type === "answer") options.onResult({ ...decode(reply.json), scene, ms: reply.ms });
+        if (reply.type === "answer")
+          options.onResult({ ...decode(reply.json), scene, ms: reply.ms, solver: this.running });
       },
       timeoutMs: this.solveTimeoutMs,
       timeoutWhy: `Python did not answer within ${this.solveTimeoutMs / 1000} s`,
@@ -192,7 +199,10 @@ export class SolverClient {
       if (this.load !== load) return;
       this.load = null;
       this.solves.hold(false);
-      if (outcome.ok) this.solves.again(); // the same scene, answered by the new solver
+      if (outcome.ok) {
+        this.running = "edited";
+        this.solves.again(); // the same scene, answered by the new solver
+      }
       load.resolve(outcome);
     };
     this.link.send(

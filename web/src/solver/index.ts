@@ -31,6 +31,7 @@ export function connectSolver(store: Store, actions: Actions, hooks: SolverHooks
     onFanError: (_job, message) => actions.notify(`The ray fan failed: ${message}`),
     heartbeatMs: 1000,
     onWorker: hooks.onWorker,
+    privateChannel: true,
   });
   effect(() => client.solve(store.scene.value));
   connectFan(store, actions, client);

@@ -12,7 +12,14 @@ export interface SolverSource {
 
 export type ToWorker =
   /** memoryHook: expose self.__raytriMemory for the benchmark (never set on a student's page). */
-  | { type: "init"; indexURL: string; sources: SolverSource[]; memoryHook?: boolean }
+  | {
+      type: "init";
+      indexURL: string;
+      sources: SolverSource[];
+      memoryHook?: boolean;
+      /** The page's private channel: every later request and answer goes through it. */
+      port?: MessagePort;
+    }
   | { type: "solve"; id: number; scene: Scene }
   /** Edited solver files ({"intersect.py": text, …}); tried on `scene` before they are kept. */
   | { type: "load"; id: number; files: Record<string, string>; scene: Scene }

@@ -42,7 +42,19 @@ export interface WorkerLinkOptions {
   heartbeatMs?: number;
   /** Called with every worker made (test and benchmark hooks reach the worker through it). */
   onWorker?: (worker: WorkerLike) => void;
+  /**
+   * Talk over a MessageChannel handed to the worker at init, and ignore the worker's global
+   * postMessage: code run in the worker (an edited solver) reaches only the global one, so it
+   * can neither forge an answer nor hear one. Off for tests with a fake worker.
+   */
+  privateChannel?: boolean;
 }
+
+/**
+ * While Python starts, the worker may be busy in one step (compiling, restoring memory) for a
+ * while, but never this long without a word: then it is gone (terminated, crashed).
+ */
+export const START_SILENCE_MS = 30_000;
 
 interface Outstanding extends Call {
   timer: ReturnType<typeof setTimeout>;
@@ -50,6 +62,7 @@ interface Outstanding extends Call {
 
 export class WorkerLink {
   private worker: WorkerLike | null = null;
+  private port: MessagePort | null = null;
   private isReady = false;
   private nextId = 1;
   private readonly calls = new Map<number, Outstanding>();
@@ -81,7 +94,7 @@ export class WorkerLink {
     const id = this.nextId++;
     const timer = setTimeout(() => this.crashed(worker, call.timeoutWhy), call.timeoutMs);
     this.calls.set(id, { ...call, timer });
-    worker.postMessage({ ...request, id } as ToWorker, transfer);
+    (this.port ?? worker).postMessage({ ...request, id } as ToWorker, transfer);
     return true;
   }
 
@@ -101,14 +114,23 @@ export class WorkerLink {
     }
     this.worker = worker;
     this.options.onWorker?.(worker);
-    worker.onmessage = (event) => this.receive(worker, event.data);
     worker.onerror = (event) => this.crashed(worker, describe(event));
     worker.onmessageerror = () => this.crashed(worker, "a message from Python could not be read");
     this.startTimer = setTimeout(
       () => this.fail("Python took too long to start. Check the connection and retry."),
       this.startTimeoutMs,
     );
-    worker.postMessage(this.options.init);
+    if (this.options.privateChannel) {
+      const channel = new MessageChannel();
+      this.port = channel.port1;
+      channel.port1.onmessage = (event: MessageEvent<FromWorker>) => this.receive(worker, event.data);
+      channel.port1.onmessageerror = () => this.crashed(worker, "a message from Python could not be read");
+      worker.onmessage = () => {}; // the worker's global channel: whatever comes on it is not ours
+      worker.postMessage({ ...this.options.init, port: channel.port2 }, [channel.port2]);
+    } else {
+      worker.onmessage = (event) => this.receive(worker, event.data);
+      worker.postMessage(this.options.init);
+    }
     this.startHeartbeat();
   }
 
@@ -174,6 +196,9 @@ export class WorkerLink {
     const gone = [...this.calls.values()];
     this.calls.clear();
     const had = this.worker !== null;
+    if (this.port) this.port.onmessage = this.port.onmessageerror = null;
+    this.port?.close();
+    this.port = null;
     if (this.worker) {
       this.worker.onmessage = this.worker.onerror = this.worker.onmessageerror = null;
       this.worker.terminate();
@@ -195,12 +220,16 @@ export class WorkerLink {
     this.pingSentAt = null;
     this.heartbeat = setInterval(() => {
       // Busy is not dead: every request has its own watchdog.
-      if (!this.ready || !this.worker || this.busy) return;
+      if (!this.worker || this.busy) return;
+      const limit = this.ready ? 3 * every : Math.max(3 * every, START_SILENCE_MS);
       if (this.pingSentAt === null) {
         this.pingSentAt = Date.now();
-        this.worker.postMessage({ type: "ping", id: this.pingSentAt });
-      } else if (Date.now() - this.pingSentAt > 3 * every) {
-        this.crashed(this.worker, "the worker stopped answering");
+        (this.port ?? this.worker).postMessage({ type: "ping", id: this.pingSentAt });
+      } else if (Date.now() - this.pingSentAt > limit) {
+        this.crashed(
+          this.worker,
+          this.ready ? "the worker stopped answering" : "the worker stopped answering while Python was starting",
+        );
       }
     }, every);
   }

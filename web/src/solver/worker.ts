@@ -12,7 +12,14 @@ let solve: ((sceneJson: string) => string) | null = null;
 /** raytri.fan.fan_bytes; it returns a PyProxy of bytes, destroyed after every call. */
 let fanBytes: ((...args: unknown[]) => { toJs(): Uint8Array; destroy(): void }) | null = null;
 
-const post = (message: FromWorker, transfer: Transferable[] = []) => self.postMessage(message, transfer);
+/**
+ * The page's private channel (a MessagePort from init), bound once before any solver code runs:
+ * Python's `js` module is this worker's global scope, which holds neither the port nor this
+ * binding, so an edited solver can neither forge an answer nor patch how answers are sent.
+ */
+let send: ((message: FromWorker, transfer: Transferable[]) => void) | null = null;
+const post = (message: FromWorker, transfer: Transferable[] = []) =>
+  send ? send(message, transfer) : self.postMessage(message, transfer);
 const progress = (stage: string, fraction: number) => post({ type: "progress", stage, progress: fraction });
 
 async function fetchSources(sources: SolverSource[]): Promise<[string, string][]> {
@@ -213,6 +220,16 @@ function answerFan(message: FanRequest): void {
 
 self.onmessage = (event: MessageEvent<ToWorker>) => {
   const message = event.data;
+  if (message.type === "init" && message.port && !send) {
+    const port = message.port;
+    const bound = port.postMessage.bind(port) as (message: unknown, transfer: Transferable[]) => void;
+    send = bound;
+    port.onmessage = (e: MessageEvent<ToWorker>) => handle(e.data);
+  } else if (send) return; // after init, only the private channel is heard
+  handle(message);
+};
+
+function handle(message: ToWorker): void {
   if (message.type === "load") loadEdited(message);
   else if (message.type === "init") {
     memoryHook = message.memoryHook === true;
@@ -234,4 +251,4 @@ self.onmessage = (event: MessageEvent<ToWorker>) => {
   } else if (message.type === "ping") {
     post({ type: "pong", id: message.id });
   }
-};
+}

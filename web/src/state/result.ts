@@ -44,6 +44,8 @@ export type Result = SolverAnswer & {
   scene: Scene;
   /** Time Python spent in the worker, in milliseconds. */
   ms: number;
+  /** Which solver answered: the shipped py/raytri, or the student's edit (the Python tab). */
+  solver?: "shipped" | "edited";
 };
 
 /** The solver engine's life cycle, shown by the loading panel and the `engine` test hook. */
