@@ -272,9 +272,17 @@ class _Triangles:
     hi: np.ndarray
 
 
-def _prepare(vertices: np.ndarray, faces: np.ndarray) -> _Triangles:
-    """Compute the exact orientation signs and the edge tie-breaks of every triangle."""
+def _prepare(vertices: np.ndarray, faces: np.ndarray, select=None) -> _Triangles:
+    """Compute the exact orientation signs and the edge tie-breaks of every triangle.
+
+    ``select(lo, hi)``, if given, picks by their boxes the faces worth preparing.
+    """
     a, b, c = (vertices[faces[:, i]] for i in range(3))
+    lo = np.minimum(np.minimum(a, b), c)
+    hi = np.maximum(np.maximum(a, b), c)
+    if select is not None:
+        keep = np.flatnonzero(select(lo, hi))
+        a, b, c, lo, hi = (x[keep] for x in (a, b, c, lo, hi))
     x, y, z = 0, 1, 2
     s = _orient2d(a[:, x], a[:, y], b[:, x], b[:, y], c[:, x], c[:, y])
     sx = _orient2d(a[:, y], a[:, z], b[:, y], b[:, z], c[:, y], c[:, z])
@@ -282,8 +290,7 @@ def _prepare(vertices: np.ndarray, faces: np.ndarray) -> _Triangles:
     alt = np.where(s != 0, -1, np.where(sx != 0, 0, np.where(sy != 0, 1, -1))).astype(np.int8)
     alt_s = np.where(alt == 0, sx, np.where(alt == 1, sy, 0)).astype(np.int8)
     tie = np.stack([_edge_tie(p, q) for p, q in ((a, b), (b, c), (c, a))], axis=1)
-    stacked = np.stack([a, b, c])
-    return _Triangles(a, b, c, s, alt, alt_s, tie, stacked.min(axis=0), stacked.max(axis=0))
+    return _Triangles(a, b, c, s, alt, alt_s, tie, lo, hi)
 
 
 def _edge_tie(p: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -512,7 +519,9 @@ def cell_centres(shape: object, bounds: object) -> tuple[np.ndarray, np.ndarray,
 
 def default_bounds(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Return the bounding box of the faces' vertices, widened by one ulp along a flat axis."""
-    corners = vertices[faces].reshape(-1, 3)
+    used = np.zeros(len(vertices), dtype=bool)
+    used[faces.ravel()] = True
+    corners = vertices[used] if not used.all() else vertices
     lo, hi = corners.min(axis=0), corners.max(axis=0)
     return lo, np.where(hi > lo, hi, np.nextafter(lo, np.inf))
 
@@ -576,7 +585,13 @@ def voxelize(vertices: object, faces: object, shape: object, bounds: object = No
         bounds = default_bounds(vertices, faces)
     xc, yc, zc = cell_centres(shape, bounds)
     with np.errstate(all="ignore"):
-        tris = _prepare(vertices, faces)
+        # Only faces whose box holds a column's centre can meet a column's ray.
+        def meets_a_column(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+            i = np.searchsorted(xc, hi[:, 0], "right") > np.searchsorted(xc, lo[:, 0], "left")
+            j = np.searchsorted(yc, hi[:, 1], "right") > np.searchsorted(yc, lo[:, 1], "left")
+            return i & j
+
+        tris = _prepare(vertices, faces, meets_a_column)
         return _voxelize(tris, xc, yc, zc)
 
 
@@ -1329,15 +1344,32 @@ def _merge(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     corners = np.ascontiguousarray(corners + 0.0)
     bits = corners.view(np.uint64)
     # One 64-bit key per corner (a hash of its bits), checked for collisions afterwards.
-    key = bits[:, 0] * np.uint64(0x9E3779B97F4A7C15)
-    key ^= (bits[:, 1] * np.uint64(0xC2B2AE3D27D4EB4F)) ^ (key >> np.uint64(29))
-    key ^= (bits[:, 2] * np.uint64(0x165667B19E3779F9)) ^ (key >> np.uint64(32))
-    _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
-    vertices = corners[first]
+    key = _mix(bits[:, 0])
+    key = _mix(key ^ bits[:, 1])
+    key = _mix(key ^ bits[:, 2])
+    order = np.argsort(key)
+    sorted_key = key[order]
+    new_group = np.empty(len(key), dtype=bool)
+    new_group[0] = True
+    np.not_equal(sorted_key[1:], sorted_key[:-1], out=new_group[1:])
+    group = np.cumsum(new_group) - 1
+    inverse = np.empty(len(key), dtype=np.int64)
+    inverse[order] = group
+    vertices = corners[order[new_group]]
     if not np.array_equal(vertices[inverse], corners):
         vertices, inverse = np.unique(corners, axis=0, return_inverse=True)
+        inverse = inverse.ravel()
     faces = inverse.reshape(-1, 3).astype(np.int64)
     return vertices, faces
+
+
+def _mix(x: np.ndarray) -> np.ndarray:
+    """Return splitmix64's finaliser of x: every input bit reaches every output bit."""
+    x = x ^ (x >> np.uint64(30))
+    x = x * np.uint64(0xBF58476D1CE4E5B9)
+    x = x ^ (x >> np.uint64(27))
+    x = x * np.uint64(0x94D049BB133111EB)
+    return x ^ (x >> np.uint64(31))
 
 
 def save_stl(
