@@ -443,6 +443,8 @@ def _point_pairs(P: np.ndarray, tris: _Triangles):
             break
         side = max(1, side // 2)
     # Enumerate (cell, triangle) for every cell of every triangle's box.
+    # np.repeat wants counts of the platform's index type (int32 in the browser's wasm32).
+    per_tri = per_tri.astype(np.intp)
     tri_of = np.repeat(np.arange(m), per_tri)
     local = np.arange(len(tri_of)) - np.repeat(np.cumsum(per_tri) - per_tri, per_tri)
     width = span[tri_of, 0]
@@ -456,7 +458,7 @@ def _point_pairs(P: np.ndarray, tris: _Triangles):
     pcell = pc[:, 1] * shape[0] + pc[:, 0]
     first, n_in = starts[pcell], starts[pcell + 1] - starts[pcell]
     for chunk in _chunks(n_in):
-        k = n_in[chunk]
+        k = n_in[chunk].astype(np.intp)
         p = np.repeat(candidates[chunk], k)
         offset = np.arange(len(p)) - np.repeat(np.cumsum(k) - k, k) + np.repeat(first[chunk], k)
         t = cell_tris[offset]
@@ -1190,10 +1192,8 @@ def is_closed(faces: object) -> bool:
     keys = np.sort(u * n + v)
     if np.any(keys[1:] == keys[:-1]):
         return False
-    reverse = v * n + u
-    found = np.searchsorted(keys, reverse)
-    found = np.minimum(found, len(keys) - 1)
-    return bool(np.all(keys[found] == reverse))
+    # Sorting beats searching here (also in the browser's wasm): equal sorted lists.
+    return bool(np.array_equal(keys, np.sort(v * n + u)))
 
 
 # --------------------------------------------------------------------------------------
@@ -1347,8 +1347,7 @@ def _merge(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     key = _mix(bits[:, 0])
     key = _mix(key ^ bits[:, 1])
     key = _mix(key ^ bits[:, 2])
-    order = np.argsort(key)
-    sorted_key = key[order]
+    order, sorted_key = _sort_with_order(key)
     new_group = np.empty(len(key), dtype=bool)
     new_group[0] = True
     np.not_equal(sorted_key[1:], sorted_key[:-1], out=new_group[1:])
@@ -1361,6 +1360,21 @@ def _merge(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         inverse = inverse.ravel()
     faces = inverse.reshape(-1, 3).astype(np.int64)
     return vertices, faces
+
+
+def _sort_with_order(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Return (order, key[order]) for uint64 keys, truncated to 40 bits when that is faster.
+
+    np.sort is several times faster than np.argsort, so the index rides in the low 24
+    bits of the key. Two keys equal in their top 40 bits then share a group, which the
+    caller's check finds; it then falls back to the exact (slower) grouping.
+    """
+    if len(key) >= 1 << 24:
+        order = np.argsort(key)
+        return order, key[order]
+    low = np.uint64((1 << 24) - 1)
+    packed = np.sort((key & ~low) | np.arange(len(key), dtype=np.uint64))
+    return (packed & low).astype(np.intp), packed >> np.uint64(24)
 
 
 def _mix(x: np.ndarray) -> np.ndarray:
