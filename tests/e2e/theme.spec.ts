@@ -1,6 +1,7 @@
 // Themes: the Theme button cycles auto → light → dark; the panels, the TeX inside them and the 3D
 // view all take the theme's colours (state/palette.ts), and the choice is kept in the link.
 import { expect, test, type Page } from "@playwright/test";
+import { THEMES, type ThemeName } from "../../web/src/state/palette";
 import { openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
@@ -11,7 +12,7 @@ const rgb = (hex: string) =>
 /** The colour KaTeX shows for the first \vec{r} in the system panel, and the view's r label. */
 const colours = (page: Page) =>
   page.evaluate(() => {
-    const tex = document.querySelector<HTMLElement>('.katex [style*="color:#c2410c"]');
+    const tex = document.querySelector<HTMLElement>(".katex .c-r");
     const label = document.querySelector<HTMLElement>('[data-label="r"]');
     const canvasBg = getComputedStyle(document.body).backgroundColor;
     return { tex: tex && getComputedStyle(tex).color, label: label && getComputedStyle(label).color, canvasBg };
@@ -64,4 +65,65 @@ test("the walkthrough's coloured symbols follow the theme too (P stays readable 
       .first()
       .evaluate((el) => getComputedStyle(el).color);
   expect(await symbolColour("P")).toBe(rgb("#f1f5f9")); // the dark theme's P, not the light one's
+});
+
+/** The colours the (u, v) inset, the walkthrough's ✓ marks, the view's labels and its lines show. */
+const shown = (page: Page) =>
+  page.evaluate(() => {
+    const css = (selector: string, property: "stroke" | "fill" | "color") => {
+      const el = document.querySelector(selector);
+      return el && getComputedStyle(el)[property];
+    };
+    const view = (window as unknown as { __raytri: { view: { drawnColor(name: string): string | null } } }).__raytri
+      .view;
+    return {
+      uAxis: css(".uv-edge-u", "stroke"),
+      vAxis: css(".uv-edge-v", "stroke"),
+      dot: css('[data-testid="uv-dot"]', "fill"),
+      tick: css("#walkthrough-panel .katex .c-ok", "color"),
+      axisLabel: css('[data-label="x"]', "color"),
+      grid: ["grid-major", "grid-minor", "axes", "guide-axis-x", "guide-drop", "handle-P"].map((n) =>
+        view.drawnColor(n),
+      ),
+    };
+  });
+
+const expected = (theme: ThemeName) => {
+  const { quantities: q, page, grid, guide } = THEMES[theme];
+  return {
+    uAxis: rgb(q.e12),
+    vAxis: rgb(q.e13),
+    dot: rgb(q.point),
+    tick: rgb(page.ok),
+    axisLabel: rgb(page.muted),
+    grid: [grid.major, grid.minor, grid.axes, guide.axis, guide.drop, q.P],
+  };
+};
+
+for (const [theme, hash] of [
+  ["dark", "#theme=dark&step=9"],
+  ["light", "#theme=light&step=9"],
+  ["contrast", "#present=1&step=9"],
+] as const) {
+  test(`in the ${theme} theme the (u, v) inset, the ✓ marks, the grid and the guide lines take its palette`, async ({
+    page,
+  }) => {
+    await openApp(page, hash);
+    await settledScene(page);
+    await expect(page.locator("html")).toHaveAttribute("data-theme", theme);
+    await expect(page.locator("#walkthrough-panel .katex .c-ok")).toHaveCount(3); // the default scene is inside
+    await expect.poll(() => shown(page)).toEqual(expected(theme));
+  });
+}
+
+test("switching the theme recolours the view's grid and guide lines and the inset without a reload", async ({
+  page,
+}) => {
+  await page.emulateMedia({ colorScheme: "light" });
+  await openApp(page, "#step=9");
+  await settledScene(page);
+  await expect.poll(() => shown(page)).toEqual(expected("light"));
+  await page.getByTestId("theme-toggle").click(); // auto → light
+  await page.getByTestId("theme-toggle").click(); // light → dark
+  await expect.poll(() => shown(page)).toEqual(expected("dark"));
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import katex from "katex";
-import { COLORS } from "../../web/src/state/palette";
+import { KATEX_OPTIONS } from "../../web/src/panels/katex-block";
 import type { Intersection } from "../../web/src/state/result";
 import { DEFAULT_ANSWER } from "./fixtures";
 import {
@@ -36,9 +36,15 @@ const parallel: Intersection = {
   point_uv: null,
 };
 
-/** KaTeX must accept every string the panels build (throwOnError: true here). */
-const parses = (tex: string) =>
-  expect(() => katex.renderToString(tex, { throwOnError: true, displayMode: true })).not.toThrow();
+/** KaTeX must accept every string the panels build, with the panels' options (throwOnError: true here). */
+const parses = (tex: string) => {
+  let html = "";
+  expect(() => (html = katex.renderToString(tex, { ...KATEX_OPTIONS, throwOnError: true }))).not.toThrow();
+  // An untrusted \htmlClass would not throw: KaTeX writes it out in its error colour instead.
+  // No colour is written into the markup at all: the classes take the theme's.
+  expect(html).not.toContain("color:");
+  expect(html).not.toContain("katex-error");
+};
 
 /** A plain number as texNumber writes it: one text run, with a true minus. */
 const T = (s: string) => `\\text{${s.replace("-", "−")}}`;
@@ -86,7 +92,28 @@ describe("panels TeX builders", () => {
           .join(" \\\\ ") +
         " \\end{bmatrix}",
     );
-    expect(tex).toContain(`{\\color{${COLORS.r}}\\text{−0.1}}`);
+    expect(tex).toContain("{\\htmlClass{c-r}{\\text{−0.1}}}");
+  });
+
+  it("colours by class, not by value: the markup is the same in every theme", () => {
+    const html = katex.renderToString(texSymbolicSystem(), KATEX_OPTIONS);
+    expect(html).toContain('class="enclosing c-r"');
+    expect(html).toContain('class="enclosing c-e12"');
+    expect(html).not.toMatch(/color:/);
+  });
+
+  it("trusts only the colour classes: no other HTML extension, link or class", () => {
+    for (const tex of [
+      "\\htmlStyle{color:red}{x}",
+      "\\htmlId{a}{x}",
+      "\\htmlClass{evil}{x}",
+      "\\href{https://a.b}{x}",
+    ]) {
+      const html = katex.renderToString(tex, KATEX_OPTIONS);
+      expect(html).not.toContain('class="enclosing');
+      expect(html).not.toContain("<a ");
+      expect(html).not.toContain('id="a"');
+    }
   });
 
   it("folds −0 and uses ×10^k for tiny and huge numbers", () => {

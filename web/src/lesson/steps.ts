@@ -7,6 +7,7 @@ import {
   SYM,
   UNKNOWNS,
   paint,
+  texClass,
   texColumn,
   texEdges,
   texDeterminant,
@@ -43,7 +44,7 @@ const V = (i: 1 | 2 | 3) => SYM[`v${i}`];
 export function texInsideTest(u: number | null, v: number | null, tol: readonly number[] | null): string {
   if (u === null || v === null) return "0 \\le u \\le 1 \\quad 0 \\le v \\le 1 \\quad u + v \\le 1";
   const [tu, tv] = [tol?.[1] ?? 0, tol?.[2] ?? 0];
-  const mark = (ok: boolean) => (ok ? "\\color{#15803d}{\\checkmark}" : "\\color{#b91c1c}{\\times}");
+  const mark = (ok: boolean) => (ok ? texClass("c-ok", "\\checkmark") : texClass("c-bad", "\\times"));
   const uOk = u >= -tu && u <= 1 + tu;
   const vOk = v >= -tv && v <= 1 + tv;
   const sOk = u + v <= 1 + tu + tv;

@@ -2,7 +2,6 @@
 // outside half-planes shaded and labelled, and Python's (u, v) as a dot. Dragging the dot moves
 // P parallel to the triangle's plane (r kept), so the crossing in 3D follows: one thing, two views.
 import { effect } from "@preact/signals-core";
-import { COLORS } from "../state/palette";
 import { formatNumber } from "../state/format";
 import type { Store } from "../state/store";
 import type { Vec3 } from "../state/scene";
@@ -38,12 +37,13 @@ export function mountUvInset(store: Store, root: HTMLElement): () => void {
     el("polygon", { points: pts([1 - lo, lo], [hi, lo], [hi, hi], [lo, hi], [lo, 1 - lo]), class: "uv-out uv-out-s" }),
     el("polygon", { points: pts([0, 0], [1, 0], [0, 1]), class: "uv-tri" }),
   );
-  const axis = (a: [number, number], b: [number, number], color: string) => {
+  // Coloured by lesson.css from the theme's variables: u runs along e12, v along e13.
+  const axis = (a: [number, number], b: [number, number], cls: string) => {
     const [x1, y1] = uvToSvg(...a);
     const [x2, y2] = uvToSvg(...b);
-    return el("line", { x1, y1, x2, y2, stroke: color, "stroke-width": 2.5 });
+    return el("line", { x1, y1, x2, y2, class: `uv-edge ${cls}` });
   };
-  svg.append(axis([0, 0], [1, 0], COLORS.e12), axis([0, 0], [0, 1], COLORS.e13));
+  svg.append(axis([0, 0], [1, 0], "uv-edge-u"), axis([0, 0], [0, 1], "uv-edge-v"));
   const label = (u: number, v: number, text: string, cls = "uv-label") => {
     const [x, y] = uvToSvg(u, v);
     return el("text", { x, y, class: cls, "text-anchor": "middle" }, text);
@@ -58,7 +58,7 @@ export function mountUvInset(store: Store, root: HTMLElement): () => void {
     label(1.05, 0.1, "u", "uv-axis"),
     label(0.1, 1.15, "v", "uv-axis"),
   );
-  const dot = el("circle", { r: 9, class: "uv-dot", fill: COLORS.point, "data-testid": "uv-dot" });
+  const dot = el("circle", { r: 9, class: "uv-dot", "data-testid": "uv-dot" });
   dot.setAttribute("tabindex", "-1");
   svg.append(dot);
   const readout = document.createElement("p");

@@ -2,15 +2,23 @@
 // readers). Most updates in a drag change only numbers: then KaTeX's new markup has the same
 // tags as the old, and only the changed text nodes are rewritten (no new elements to style
 // and lay out). Anything else replaces the markup.
-import katex from "katex";
+import katex, { type TrustContext } from "katex";
+import "./tex.css";
 import { textDiff } from "./markup-diff";
 
-const OPTIONS = {
+/** paint()'s classes: c-r, c-e12, …, c-ok, c-bad (tex.css colours them from the palette). */
+const COLOR_CLASS = /^c-[A-Za-z0-9]+$/;
+
+/** How every equation is rendered (exported for the unit tests, which render with it too). */
+export const KATEX_OPTIONS = {
   throwOnError: false,
   displayMode: true,
   output: "htmlAndMathml",
-  // texNumber writes a true minus (−) in text mode, which KaTeX's fonts have but its tables lack.
-  strict: (code: string) => (code === "unknownSymbol" ? "ignore" : "warn"),
+  // texNumber writes a true minus (−) in text mode, which KaTeX's fonts have but its tables lack;
+  // \htmlClass is how our TeX takes the theme's colours (panels/tex.ts paint).
+  strict: (code: string) => (code === "unknownSymbol" || code === "htmlExtension" ? "ignore" : "warn"),
+  // Only our colour classes: no other HTML extension, no links, no images.
+  trust: (context: TrustContext) => context.command === "\\htmlClass" && COLOR_CLASS.test(context.class),
 } as const;
 
 /** How much KaTeX work the panels did (window.__raytri.tex; npm run bench reports it). */
@@ -40,7 +48,7 @@ export class TexBlock {
       return true;
     }
     const t0 = performance.now();
-    const markup = katex.renderToString(tex, OPTIONS); // our own TeX, never user text
+    const markup = katex.renderToString(tex, KATEX_OPTIONS); // our own TeX, never user text
     if (this.patch(markup)) texStats.patched++;
     else {
       this.el.innerHTML = markup;

@@ -1,13 +1,19 @@
 // TeX for the lecture's equations with Python's numbers. Pure strings (no DOM, no KaTeX),
 // so they are unit-tested; katex-block.ts turns them into HTML + MathML.
 // Notation as in the lecture: v1 v2 v3, e12 = v2 − v1, e13 = v3 − v1, n = e12 × e13, P, r, α, u, v.
-import { COLORS, type ColorName } from "../state/palette";
+import type { ColorName } from "../state/palette";
 import { texNumber } from "../state/format";
 import type { Intersection, Matrix3 } from "../state/result";
 import type { Vec3 } from "../state/scene";
 
-/** A piece of TeX in the colour of its quantity (the same colour as in the 3D view). */
-export const paint = (name: ColorName, tex: string): string => `{\\color{${COLORS[name]}}${tex}}`;
+/**
+ * A piece of TeX in the colour of its quantity (the same colour as in the 3D view): a class
+ * (c-r, c-e12, …) whose CSS colour is the theme's variable, so the markup never changes with the theme.
+ */
+export const paint = (name: ColorName, tex: string): string => texClass(`c-${name}`, tex);
+
+/** TeX inside a span of class `name` (KaTeX's \htmlClass; katex-block.ts trusts only c-* classes). */
+export const texClass = (name: string, tex: string): string => `{\\htmlClass{${name}}{${tex}}}`;
 
 export const SYM = {
   r: paint("r", "\\vec{r}"),

@@ -3,6 +3,7 @@
 import { formatNumber, formatVec } from "../state/format";
 import type { Store } from "../state/store";
 import { describeVerdict } from "../panels/describe";
+import { THEMES } from "../state/palette";
 import type { ViewHandle } from "../view";
 
 /** The lines of text under the picture: the verdict and Python's numbers for this scene. */
@@ -32,7 +33,7 @@ export function composeImage(view: ViewHandle, store: Store): HTMLCanvasElement 
   out.height = gl.height + Math.ceil(lineHeight * (caption.length + 0.8));
   const ctx = out.getContext("2d")!;
   const css = getComputedStyle(document.documentElement);
-  ctx.fillStyle = css.getPropertyValue("--panel").trim() || "#ffffff";
+  ctx.fillStyle = css.getPropertyValue("--panel").trim() || THEMES.light.page.panel;
   ctx.fillRect(0, 0, out.width, out.height);
   ctx.drawImage(gl, 0, 0);
 
@@ -51,7 +52,7 @@ export function composeImage(view: ViewHandle, store: Store): HTMLCanvasElement 
   }
 
   ctx.textAlign = "left";
-  ctx.fillStyle = css.getPropertyValue("--ink").trim() || "#000000";
+  ctx.fillStyle = css.getPropertyValue("--ink").trim() || THEMES.light.page.ink;
   caption.forEach((line, i) => {
     ctx.font = `${i === 0 ? 700 : 500} ${(i === 0 ? 18 : 15) * scale}px system-ui, sans-serif`;
     ctx.fillText(line, 12 * scale, gl.height + lineHeight * (i + 0.9));

@@ -22,10 +22,14 @@ export type Palette = Readonly<Record<ColorName, string>>;
 export const THEME_NAMES = ["light", "dark", "contrast"] as const;
 export type ThemeName = (typeof THEME_NAMES)[number];
 
-/** The page colours of a theme beside its quantity colours (the CSS reads both as variables). */
+/**
+ * Every colour of a theme: the quantities', the page's (the CSS reads them as variables), and the
+ * 3D view's own (grid, drag guides, lights). Nothing else in web/src writes a colour literal
+ * (tests/unit/colours.test.ts): the view, the TeX, the (u, v) inset and the marks ask for a token.
+ */
 export interface ThemeColors {
   quantities: Palette;
-  /** Page background, panel background, text, secondary text, borders; the 3D view's background. */
+  /** Page and panel backgrounds, text, borders, verdict colours (ok/bad also the ✓/✗ marks); the 3D view's background is bg. */
   page: Readonly<{
     bg: string;
     panel: string;
@@ -35,10 +39,24 @@ export interface ThemeColors {
     ok: string;
     bad: string;
     warn: string;
+    /** Behind a passed / failed check of the inside test. */
+    okBg: string;
+    badBg: string;
+    /** The notices bar (a link's values that could not be used). */
+    notice: string;
+    noticeLine: string;
+    shadow: string;
   }>;
-  /** Floor grid lines and axes of the 3D view. */
+  /** Floor grid lines and the x y z axes of the 3D view (the axes' letters are page.muted). */
   grid: Readonly<{ major: string; minor: string; axes: string }>;
+  /** A constrained drag's axis line and the drop line from the dragged handle to the floor. */
+  guide: Readonly<{ axis: string; drop: string }>;
+  /** The 3D view's lights and the halo around a hovered or dragged handle. */
+  scene: Readonly<{ sky: string; ground: string; sun: string; halo: string }>;
 }
+
+/** The lights and the halo are the same in every theme: they shade, they do not mean anything. */
+const SCENE = { sky: "#ffffff", ground: "#94a3b8", sun: "#ffffff", halo: "#f59e0b" } as const;
 
 export const THEMES: Readonly<Record<ThemeName, ThemeColors>> = {
   light: {
@@ -52,8 +70,15 @@ export const THEMES: Readonly<Record<ThemeName, ThemeColors>> = {
       ok: "#15803d",
       bad: "#b91c1c",
       warn: "#92400e",
+      okBg: "#f0fdf4",
+      badBg: "#fef2f2",
+      notice: "#fef3c7",
+      noticeLine: "#f59e0b",
+      shadow: "#00000033",
     },
     grid: { major: "#94a3b8", minor: "#dbe2ea", axes: "#64748b" },
+    guide: { axis: "#334155", drop: "#475569" },
+    scene: SCENE,
   },
   dark: {
     quantities: {
@@ -78,8 +103,15 @@ export const THEMES: Readonly<Record<ThemeName, ThemeColors>> = {
       ok: "#4ade80",
       bad: "#f87171",
       warn: "#fbbf24",
+      okBg: "#052e16",
+      badBg: "#3f0d0d",
+      notice: "#3b2a06",
+      noticeLine: "#a16207",
+      shadow: "#00000033",
     },
     grid: { major: "#475569", minor: "#1e293b", axes: "#94a3b8" },
+    guide: { axis: "#cbd5e1", drop: "#94a3b8" },
+    scene: SCENE,
   },
   // Black on white with saturated, darker colours: projectors wash out light tints and thin lines.
   contrast: {
@@ -105,14 +137,54 @@ export const THEMES: Readonly<Record<ThemeName, ThemeColors>> = {
       ok: "#006b21",
       bad: "#b00000",
       warn: "#7a3d00",
+      okBg: "#f0fdf4",
+      badBg: "#fef2f2",
+      notice: "#fef3c7",
+      noticeLine: "#f59e0b",
+      shadow: "#00000033",
     },
     grid: { major: "#8c8c8c", minor: "#cccccc", axes: "#333333" },
+    guide: { axis: "#262626", drop: "#4d4d4d" },
+    scene: SCENE,
   },
 };
 
-/** Exposes a theme to CSS as --c-r, --c-e12, … and --bg, --ink, … so stylesheets never repeat a colour. */
+type Groups = Omit<ThemeColors, "quantities">;
+/** A colour by name: a quantity ("r", "e12", …) or "group.key" ("page.ok", "grid.major", "guide.axis", …). */
+export type ColorToken = ColorName | { [G in keyof Groups]: `${G}.${keyof Groups[G] & string}` }[keyof Groups];
+
+/** The colour of `token` in `theme`, as #rrggbb (#rrggbbaa for page.shadow). */
+export function colorOf(theme: ThemeName, token: ColorToken): string {
+  const dot = token.indexOf(".");
+  if (dot < 0) return THEMES[theme].quantities[token as ColorName];
+  const group = THEMES[theme][token.slice(0, dot) as keyof Groups] as Record<string, string>;
+  return group[token.slice(dot + 1)]!;
+}
+
+const kebab = (s: string) => s.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
+
+/** The CSS custom property of a token: --c-r, --c-e12, … for quantities, --bg, --ok, … for the page, --grid-major, … */
+export function cssVarName(token: ColorToken): string {
+  const dot = token.indexOf(".");
+  if (dot < 0) return `--c-${token}`;
+  const group = token.slice(0, dot);
+  const key = kebab(token.slice(dot + 1));
+  return group === "page" ? `--${key}` : `--${group}-${key}`;
+}
+
+/** `var(--…)` of a token, for inline styles that must follow the theme (labels, swatches). */
+export const cssVar = (token: ColorToken): string => `var(${cssVarName(token)})`;
+
+/** Every token, quantities first. */
+export function colorTokens(): ColorToken[] {
+  const { quantities, ...groups } = THEMES.light;
+  const tokens: ColorToken[] = Object.keys(quantities) as ColorName[];
+  for (const [group, colors] of Object.entries(groups))
+    for (const key of Object.keys(colors)) tokens.push(`${group}.${key}` as ColorToken);
+  return tokens;
+}
+
+/** Exposes a theme to CSS as custom properties (cssVarName) so stylesheets never repeat a colour. */
 export function applyPaletteToCss(root: HTMLElement = document.documentElement, theme: ThemeName = "light"): void {
-  const colors = THEMES[theme];
-  for (const [name, hex] of Object.entries(colors.quantities)) root.style.setProperty(`--c-${name}`, hex);
-  for (const [name, hex] of Object.entries(colors.page)) root.style.setProperty(`--${name}`, hex);
+  for (const token of colorTokens()) root.style.setProperty(cssVarName(token), colorOf(theme, token));
 }

@@ -1,9 +1,9 @@
-// Applies the active theme to the page: CSS variables (state/palette.ts), html[data-theme],
-// the colours inside KaTeX (which bakes the light palette into inline styles), and a signal the
-// 3D view follows. Also marks html[data-present] / [data-embed] for the layout stylesheets.
+// Applies the active theme to the page: CSS variables (state/palette.ts), which the stylesheets,
+// the TeX (classes c-r, c-e12, …), the labels and the (u, v) inset read; html[data-theme]; and a
+// signal the 3D view follows. Also marks html[data-present] / [data-embed] for the layout stylesheets.
 import "./theme.css";
 import { computed, effect, signal, type ReadonlySignal } from "@preact/signals-core";
-import { applyPaletteToCss, COLORS, THEMES, type ThemeName } from "../state/palette";
+import { applyPaletteToCss, type ThemeName } from "../state/palette";
 import type { Store } from "../state/store";
 import type { ViewLook } from "../view/theme";
 import { resolveTheme } from "./resolve";
@@ -29,10 +29,6 @@ export function mountTheme(store: Store, root: HTMLElement = document.documentEl
     scale: store.settings.value.present ? PRESENT_SCALE : 1,
   }));
 
-  const texStyle = document.createElement("style");
-  texStyle.dataset.owner = "theme";
-  document.head.append(texStyle);
-
   const stop = effect(() => {
     const name = theme.value;
     const { present, embed } = store.settings.value;
@@ -41,7 +37,6 @@ export function mountTheme(store: Store, root: HTMLElement = document.documentEl
     root.style.colorScheme = name === "dark" ? "dark" : "light";
     root.toggleAttribute("data-present", present);
     root.toggleAttribute("data-embed", embed);
-    texStyle.textContent = texOverrides(name);
   });
 
   return {
@@ -50,18 +45,6 @@ export function mountTheme(store: Store, root: HTMLElement = document.documentEl
     dispose() {
       stop();
       media?.removeEventListener("change", onMedia);
-      texStyle.remove();
     },
   };
-}
-
-/**
- * KaTeX writes \color{#c2410c} as style="color:#c2410c": for another theme, each light colour is
- * overridden with its quantity's CSS variable, so TeX follows the theme like everything else.
- */
-function texOverrides(name: ThemeName): string {
-  if (name === "light") return "";
-  return Object.keys(THEMES.light.quantities)
-    .map((key) => `.katex [style*="color:${COLORS[key as keyof typeof COLORS]}"]{color:var(--c-${key})!important}`)
-    .join("\n");
 }

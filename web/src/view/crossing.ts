@@ -2,11 +2,11 @@
 // always faces the camera, filled when the point is inside the triangle, hollow when it is only
 // on the triangle's plane. Dimmed while Python's answer is late for the scene on screen.
 import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector3 } from "three";
-import { COLORS } from "../state/palette";
 import type { Result } from "../state/result";
 import { sameScene, type Scene } from "../state/scene";
 import { makeLabel } from "./labels";
 import type { Stage } from "./stage";
+import { themed } from "./theme";
 
 const RING_RADIUS_PX = 11;
 const STALE_OPACITY = 0.45;
@@ -17,7 +17,7 @@ export class CrossingView {
   private readonly dotMaterial = markerMaterial();
   private readonly ring = new Mesh(new RingGeometry(0.62, 1, 40), this.ringMaterial);
   private readonly dot = new Mesh(new CircleGeometry(0.4, 32), this.dotMaterial);
-  private readonly label = makeLabel("p", { color: COLORS.point, className: "rt-label--ne" });
+  private readonly label = makeLabel("p", { color: "point", className: "rt-label--ne" });
   private readonly point = new Vector3();
   private readonly toCamera = new Vector3();
 
@@ -67,11 +67,6 @@ export class CrossingView {
 }
 
 function markerMaterial(): MeshBasicMaterial {
-  return new MeshBasicMaterial({
-    color: COLORS.point,
-    transparent: true,
-    depthTest: false,
-    depthWrite: false,
-    side: DoubleSide,
-  });
+  const material = new MeshBasicMaterial({ transparent: true, depthTest: false, depthWrite: false, side: DoubleSide });
+  return themed(material, { color: "point" });
 }

@@ -2,7 +2,6 @@
 // perpendicular from P along n̂ to its foot on the plane, and the segment from P to the
 // closest point of the triangle (the foot itself when it is inside, else an edge or a vertex).
 import { Group, Vector3 } from "three";
-import { COLORS } from "../state/palette";
 import type { Result } from "../state/result";
 import { Segment } from "./lines";
 import { makeLabel } from "./labels";
@@ -10,11 +9,11 @@ import type { Stage } from "./stage";
 
 export class DistanceView {
   readonly group = new Group();
-  private readonly perpendicular = new Segment({ color: COLORS.n, width: 2.5, dash: { size: 0.08, gap: 0.06 } });
-  private readonly shortest = new Segment({ color: COLORS.point, width: 4 });
-  private readonly footLabel = makeLabel("foot", { color: COLORS.n, symbol: false, className: "rt-label--ne" });
+  private readonly perpendicular = new Segment({ color: "n", width: 2.5, dash: { size: 0.08, gap: 0.06 } });
+  private readonly shortest = new Segment({ color: "point", width: 4 });
+  private readonly footLabel = makeLabel("foot", { color: "n", symbol: false, className: "rt-label--ne" });
   private readonly closestLabel = makeLabel("closest", {
-    color: COLORS.point,
+    color: "point",
     symbol: false,
     className: "rt-label--ne",
   });

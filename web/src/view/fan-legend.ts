@@ -6,6 +6,7 @@ import { FAN_CODES, type FanCode } from "../state/fan";
 import { MAX_RAYS } from "../state/settings";
 import { sameScene } from "../state/scene";
 import type { Store } from "../state/store";
+import { cssVar } from "../state/palette";
 import { FAN_COLORS } from "./fan";
 
 const ROWS: { code: FanCode; text: string; testid: string }[] = [
@@ -49,7 +50,7 @@ export function mountFanLegend(root: HTMLElement, store: Store): () => void {
     swatch.className = "rt-fan-swatch";
     const index = FAN_CODES.indexOf(row.code);
     const color = FAN_COLORS[index as 0 | 1 | 2 | 3];
-    if (color) swatch.style.background = color;
+    if (color) swatch.style.background = cssVar(color);
     else swatch.classList.add("rt-fan-swatch--none");
     const text = document.createElement("span");
     text.textContent = row.text;

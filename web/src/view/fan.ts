@@ -4,11 +4,11 @@
 // largest fan seen and are reused, so a drag allocates nothing on the GPU side.
 import { BufferAttribute, BufferGeometry, Color, Group, Points, PointsMaterial } from "three";
 import type { FanResult } from "../state/fan";
-import { COLORS } from "../state/palette";
+import { colorOf, type ColorName, type ThemeName } from "../state/palette";
 import { sameScene, type Scene } from "../state/scene";
 
-/** Colour per code, in FAN_CODES order (parallel/degenerate rays have no point to draw). */
-export const FAN_COLORS = [COLORS.fanInside, COLORS.fanU, COLORS.fanV, COLORS.fanSum] as const;
+/** Colour token per code, in FAN_CODES order (parallel/degenerate rays have no point to draw). */
+export const FAN_COLORS = ["fanInside", "fanU", "fanV", "fanSum"] as const satisfies readonly ColorName[];
 const STALE_OPACITY = 0.35;
 
 class Cloud {
@@ -60,11 +60,13 @@ class Cloud {
   }
 }
 
+/** The points are coloured per vertex, so a new theme rewrites their colours (setTheme). */
 export class FanView {
   readonly group = new Group();
   private readonly ahead = new Cloud(4, 1);
   private readonly behind = new Cloud(3, 0.3);
-  private readonly rgb = FAN_COLORS.map((hex) => new Color(hex));
+  private readonly rgb = FAN_COLORS.map((token) => new Color(colorOf("light", token)));
+  private last: [FanResult | null, Scene] | null = null;
 
   constructor() {
     this.group.name = "fan";
@@ -72,7 +74,13 @@ export class FanView {
     this.group.visible = false;
   }
 
+  setTheme(theme: ThemeName): void {
+    FAN_COLORS.forEach((token, i) => this.rgb[i]!.set(colorOf(theme, token)));
+    if (this.last) this.update(...this.last);
+  }
+
   update(fan: FanResult | null, scene: Scene): void {
+    this.last = [fan, scene];
     this.group.visible = fan !== null;
     if (!fan) return;
     const a = this.ahead.reserve(fan.count);

@@ -3,20 +3,26 @@
 import { Group, Vector3 } from "three";
 import { Segment } from "./lines";
 
-// One neutral colour for all three: red/green/blue would read as the quantities e12, e13, p.
-const AXIS_COLOR = "#334155";
 const HALF_LENGTH = 400;
 
 export class DragGuide {
   readonly group = new Group();
-  private readonly axisLines = [0, 1, 2].map(() => new Segment({ color: AXIS_COLOR, width: 1.5, opacity: 0.75 }));
-  private readonly drop = new Segment({ color: "#475569", width: 1.5, dash: { size: 0.06, gap: 0.05 }, opacity: 0.7 });
+  // One neutral colour for all three axes: red/green/blue would read as the quantities e12, e13, p.
+  private readonly axisLines = [0, 1, 2].map(() => new Segment({ color: "guide.axis", width: 1.5, opacity: 0.75 }));
+  private readonly drop = new Segment({
+    color: "guide.drop",
+    width: 1.5,
+    dash: { size: 0.06, gap: 0.05 },
+    opacity: 0.7,
+  });
   private readonly a = new Vector3();
   private readonly b = new Vector3();
   private readonly foot = new Vector3();
 
   constructor() {
     this.group.name = "drag-guide";
+    this.axisLines.forEach((s, i) => (s.line.name = `guide-axis-${"xyz"[i]}`));
+    this.drop.line.name = "guide-drop";
     for (const s of this.axisLines) {
       s.line.visible = false;
       this.group.add(s.line);

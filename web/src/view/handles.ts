@@ -2,22 +2,17 @@
 // constant size on screen, are picked by screen distance (generous on touch), and grow when
 // hovered or dragged.
 import { Group, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, Vector3 } from "three";
-import { COLORS } from "../state/palette";
+import type { ColorToken } from "../state/palette";
 import { HANDLE_NAMES, handlePosition, type HandleName, type Scene } from "../state/scene";
 import type { Stage } from "./stage";
+import { themed } from "./theme";
 
 export const HANDLE_RADIUS_PX = 8;
 const HIGHLIGHT_SCALE = 1.4;
 /** Pick radius in CSS pixels around a handle's centre. */
 export const PICK_RADIUS_PX = { mouse: 16, pen: 18, touch: 28 } as const;
 
-const HANDLE_COLOR: Record<HandleName, string> = {
-  v1: COLORS.triangle,
-  v2: COLORS.triangle,
-  v3: COLORS.triangle,
-  P: COLORS.P,
-  r: COLORS.r,
-};
+const HANDLE_COLOR: Record<HandleName, ColorToken> = { v1: "triangle", v2: "triangle", v3: "triangle", P: "P", r: "r" };
 
 export class HandlesView {
   readonly group = new Group();
@@ -33,7 +28,9 @@ export class HandlesView {
     this.group.name = "handles";
     const geometry = new SphereGeometry(1, 24, 16);
     for (const name of HANDLE_NAMES) {
-      const material = new MeshStandardMaterial({ color: HANDLE_COLOR[name], roughness: 0.45, metalness: 0 });
+      const material = themed(new MeshStandardMaterial({ roughness: 0.45, metalness: 0 }), {
+        color: HANDLE_COLOR[name],
+      });
       const mesh = new Mesh(geometry, material);
       mesh.name = `handle-${name}`;
       mesh.renderOrder = 5;
@@ -43,7 +40,7 @@ export class HandlesView {
     }
     this.halo = new Mesh(
       new SphereGeometry(1, 24, 16),
-      new MeshBasicMaterial({ color: "#f59e0b", transparent: true, opacity: 0.35, depthWrite: false }),
+      themed(new MeshBasicMaterial({ transparent: true, opacity: 0.35, depthWrite: false }), { color: "scene.halo" }),
     );
     this.halo.visible = false;
     this.halo.renderOrder = 6;
@@ -67,7 +64,7 @@ export class HandlesView {
     if (name === this.highlighted) return;
     this.highlighted = name;
     for (const [n, mesh] of this.meshes) {
-      if (n === name) mesh.material.emissive.set(HANDLE_COLOR[n]).multiplyScalar(0.5);
+      if (n === name) mesh.material.emissive.copy(mesh.material.color).multiplyScalar(0.5);
       else mesh.material.emissive.setRGB(0, 0, 0);
     }
     this.halo.visible = name !== null;

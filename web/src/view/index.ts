@@ -2,7 +2,7 @@
 // the store (scene, result, dragging) and redraws; a drag writes store.scene through moveHandle.
 import "./view.css";
 import { effect, signal } from "@preact/signals-core";
-import { Vector3 } from "three";
+import { Vector3, type Color } from "three";
 import { HANDLE_NAMES, handlePosition, type HandleName, type Scene, type Vec3 } from "../state/scene";
 import type { Store } from "../state/store";
 import { CrossingView } from "./crossing";
@@ -39,6 +39,8 @@ export interface ViewHandle {
   capture(): { canvas: HTMLCanvasElement; root: HTMLElement };
   /** How finely this machine draws (software renderers draw coarser while something moves). */
   readonly quality: Quality;
+  /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
+  drawnColor(name: string): string | null;
   dispose(): void;
 }
 
@@ -75,7 +77,7 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
   });
 
   const theme = options.look;
-  const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek())) : () => {};
+  const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek(), [fan])) : () => {};
 
   const hovered = signal<HandleName | null>(null);
   const disposers = [
@@ -152,6 +154,11 @@ export function mountView(container: HTMLElement, store: Store, options: ViewOpt
     },
     showAnswer(visible) {
       answerShown.value = visible;
+    },
+    drawnColor(name) {
+      const object = stage.scene.getObjectByName(name) as Partial<{ material: { color?: Color } }> | undefined;
+      const color = object?.material?.color;
+      return color ? `#${color.getHexString()}` : null;
     },
     capture() {
       // Same frame as the read: the drawing buffer is cleared after a frame is composited.

@@ -1,11 +1,12 @@
 // Text labels drawn by CSS2DRenderer: plain DOM, text set through textContent only.
 import { Vector2, Vector3 } from "three";
 import { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
+import { cssVar, type ColorToken } from "../state/palette";
 import type { Stage } from "./stage";
 
 export interface LabelOptions {
-  /** CSS colour of the text (a COLORS entry). */
-  color: string;
+  /** The palette token of the text's colour (a CSS variable, so it follows the theme). */
+  color: ColorToken;
   /** Subscript after the main text, e.g. "12" for e₁₂. */
   sub?: string;
   /** Italic like a maths symbol (default true). */
@@ -22,7 +23,7 @@ export function makeLabel(text: string, options: LabelOptions): CSS2DObject {
   const element = document.createElement("div");
   element.className = `rt-label${options.symbol === false ? "" : " rt-label--symbol"}`;
   if (options.className) element.classList.add(options.className);
-  element.style.color = options.color;
+  element.style.color = cssVar(options.color);
   element.dataset.label = text + (options.sub ?? "");
   const main = document.createElement("span");
   main.textContent = text;

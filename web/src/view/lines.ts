@@ -1,14 +1,17 @@
 // Thick lines (Line2, width in CSS pixels) and arrows built on them. Positions are updated in
 // place (no new buffers per move), and arrow heads keep a constant size on screen.
-import { ConeGeometry, Group, Mesh, MeshBasicMaterial, Quaternion, Vector3, type ColorRepresentation } from "three";
+import { ConeGeometry, Group, Mesh, MeshBasicMaterial, Quaternion, Vector3 } from "three";
 import { Line2 } from "three/addons/lines/Line2.js";
 import { LineGeometry } from "three/addons/lines/LineGeometry.js";
 import { LineMaterial } from "three/addons/lines/LineMaterial.js";
 import type { InterleavedBufferAttribute } from "three";
+import type { ColorToken } from "../state/palette";
 import type { Stage } from "./stage";
+import { themed } from "./theme";
 
 export interface LineStyle {
-  color: ColorRepresentation;
+  /** The palette token of the line's colour (it follows the theme). */
+  color: ColorToken;
   /** Width in CSS pixels. */
   width: number;
   /** Dash and gap lengths in world units, for a dashed line. */
@@ -18,7 +21,6 @@ export interface LineStyle {
 
 export function lineMaterial(style: LineStyle): LineMaterial {
   const material = new LineMaterial({
-    color: style.color,
     linewidth: style.width,
     worldUnits: false,
     dashed: style.dash !== undefined,
@@ -28,7 +30,7 @@ export function lineMaterial(style: LineStyle): LineMaterial {
     opacity: style.opacity ?? 1,
   });
   material.resolution.set(window.innerWidth, window.innerHeight); // the stage keeps it current
-  return material;
+  return themed(material, { color: style.color });
 }
 
 /** One straight segment a → b, updated in place (dash distances too, for a dashed one). */
@@ -98,7 +100,7 @@ export class Arrow {
     this.shaft = new Segment(style);
     const cone = new ConeGeometry(1, 1, 20);
     cone.translate(0, -0.5, 0); // tip at the origin, base at y = −1
-    this.head = new Mesh(cone, new MeshBasicMaterial({ color: style.color }));
+    this.head = new Mesh(cone, themed(new MeshBasicMaterial(), { color: style.color }));
     this.head.frustumCulled = false;
     this.insetPx = insetPx;
     this.group.add(this.shaft.line, this.head);

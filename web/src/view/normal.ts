@@ -1,7 +1,6 @@
 // The normal n = e12 × e13, drawn from the triangle's centroid at a readable length.
 // Display only (the direction of the face); the answer itself comes from Python.
 import { Group, Vector3 } from "three";
-import { COLORS } from "../state/palette";
 import type { Scene } from "../state/scene";
 import { Arrow } from "./lines";
 import { makeLabel, placeAway } from "./labels";
@@ -10,8 +9,8 @@ import type { Stage } from "./stage";
 
 export class NormalView {
   readonly group = new Group();
-  private readonly arrow = new Arrow({ color: COLORS.n, width: 3.5 });
-  private readonly label = makeLabel("n", { color: COLORS.n });
+  private readonly arrow = new Arrow({ color: "n", width: 3.5 });
+  private readonly label = makeLabel("n", { color: "n" });
   private readonly from = new Vector3();
   private readonly to = new Vector3();
   private readonly unit = new Vector3();

@@ -1,7 +1,6 @@
 // The ray p(α) = P + α r: solid for α ≥ 0 (a half-line from P), dashed for α < 0 so a crossing
 // behind P stays visible, and the arrow r from P to the tip P + r.
 import { Group, Vector3 } from "three";
-import { COLORS } from "../state/palette";
 import type { Scene } from "../state/scene";
 import { Arrow, Segment } from "./lines";
 import { makeLabel, placeBeside } from "./labels";
@@ -13,16 +12,16 @@ const LABEL_GAP_PX = 16;
 
 export class RayView {
   readonly group = new Group();
-  private readonly forward = new Segment({ color: COLORS.r, width: 2.5 });
+  private readonly forward = new Segment({ color: "r", width: 2.5 });
   private readonly backward = new Segment({
-    color: COLORS.r,
+    color: "r",
     width: 2,
     dash: { size: 0.12, gap: 0.09 },
     opacity: 0.75,
   });
-  private readonly arrow = new Arrow({ color: COLORS.r, width: 5 }, 10);
-  private readonly rLabel = makeLabel("r", { color: COLORS.r });
-  private readonly pLabel = makeLabel("P", { color: COLORS.P });
+  private readonly arrow = new Arrow({ color: "r", width: 5 }, 10);
+  private readonly rLabel = makeLabel("r", { color: "r" });
+  private readonly pLabel = makeLabel("P", { color: "P" });
   private readonly P = new Vector3();
   private readonly tip = new Vector3();
   private readonly dir = new Vector3();

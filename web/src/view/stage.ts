@@ -16,8 +16,11 @@ import { CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import { LineMaterial } from "three/addons/lines/LineMaterial.js";
 import { worldPerPixel } from "./math";
 import { probeQuality, type Quality } from "./quality";
+import { colorOf } from "../state/palette";
+import { themed } from "./theme";
 
-export const BACKGROUND = "#f8fafc";
+/** The light theme's, until the view's look (view/theme.ts) says which theme it is. */
+const BACKGROUND = colorOf("light", "page.bg");
 
 /** Called before every render with the stage, to lay out things that keep a constant screen size. */
 export type LayoutHook = (stage: Stage) => void;
@@ -67,8 +70,10 @@ export function createStage(container: HTMLElement, quality: Quality = probeQual
 
   const scene = new ThreeScene();
   scene.background = new Color(BACKGROUND);
-  scene.add(new HemisphereLight("#ffffff", "#94a3b8", 2.2));
-  const sun = new DirectionalLight("#ffffff", 1.6);
+  scene.add(
+    themed(new HemisphereLight(undefined, undefined, 2.2), { color: "scene.sky", groundColor: "scene.ground" }),
+  );
+  const sun = themed(new DirectionalLight(undefined, 1.6), { color: "scene.sun" });
   sun.position.set(3, -2, 6);
   scene.add(sun);
 

@@ -1,11 +1,11 @@
 // The triangle v1 v2 v3: a semi-transparent face, the edge vectors e12 = v2 − v1 and
 // e13 = v3 − v1 as coloured arrows from v1, the third edge v2–v3, and the labels.
 import { BufferAttribute, BufferGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, Vector3 } from "three";
-import { COLORS } from "../state/palette";
 import type { Scene } from "../state/scene";
 import { Arrow, Segment } from "./lines";
 import { makeLabel, placeAway } from "./labels";
 import type { Stage } from "./stage";
+import { themed } from "./theme";
 
 /** Screen gap between a vertex and its label, in CSS pixels. */
 const LABEL_GAP_PX = 20;
@@ -17,14 +17,14 @@ export class TriangleView {
   private readonly positions = new Float32Array(9);
   private readonly faceGeometry = new BufferGeometry();
   private readonly face: Mesh<BufferGeometry, MeshBasicMaterial>;
-  private readonly e12 = new Arrow({ color: COLORS.e12, width: 4 }, HANDLE_INSET_PX);
-  private readonly e13 = new Arrow({ color: COLORS.e13, width: 4 }, HANDLE_INSET_PX);
-  private readonly e23 = new Segment({ color: COLORS.triangle, width: 2.5 });
+  private readonly e12 = new Arrow({ color: "e12", width: 4 }, HANDLE_INSET_PX);
+  private readonly e13 = new Arrow({ color: "e13", width: 4 }, HANDLE_INSET_PX);
+  private readonly e23 = new Segment({ color: "triangle", width: 2.5 });
   private readonly v = [new Vector3(), new Vector3(), new Vector3()] as const;
   private readonly centroid = new Vector3();
-  private readonly vertexLabels = ["1", "2", "3"].map((i) => makeLabel("v", { color: COLORS.triangle, sub: i }));
-  private readonly e12Label = makeLabel("e", { color: COLORS.e12, sub: "12" });
-  private readonly e13Label = makeLabel("e", { color: COLORS.e13, sub: "13" });
+  private readonly vertexLabels = ["1", "2", "3"].map((i) => makeLabel("v", { color: "triangle", sub: i }));
+  private readonly e12Label = makeLabel("e", { color: "e12", sub: "12" });
+  private readonly e13Label = makeLabel("e", { color: "e13", sub: "13" });
   private readonly mid = new Vector3();
   private readonly mid2 = new Vector3();
 
@@ -33,16 +33,18 @@ export class TriangleView {
     this.faceGeometry.setAttribute("position", new BufferAttribute(this.positions, 3));
     this.face = new Mesh(
       this.faceGeometry,
-      new MeshBasicMaterial({
-        color: COLORS.triangle,
-        transparent: true,
-        opacity: 0.2,
-        side: DoubleSide,
-        depthWrite: false,
-        polygonOffset: true, // the edges lie in the face: keep them on top
-        polygonOffsetFactor: 1,
-        polygonOffsetUnits: 1,
-      }),
+      themed(
+        new MeshBasicMaterial({
+          transparent: true,
+          opacity: 0.2,
+          side: DoubleSide,
+          depthWrite: false,
+          polygonOffset: true, // the edges lie in the face: keep them on top
+          polygonOffsetFactor: 1,
+          polygonOffsetUnits: 1,
+        }),
+        { color: "triangle" },
+      ),
     );
     this.face.frustumCulled = false;
     this.group.add(this.face, this.e23.line, this.e12.group, this.e13.group);
