@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Lays out the Pyodide runtime and the numpy wheel in public/pyodide/ (git-ignored), so the
 // app is served, built and tested from local files only, and makes the start-up memory
-// snapshot from them (make-snapshot.mjs). Runs on `npm install` (postinstall).
+// snapshots from them (make-snapshot.mjs). Runs on `npm install` (postinstall).
 //
 // The numpy wheel is not on npm: it comes from $PYODIDE_MIRROR when set (a folder holding the
 // official file), otherwise from Pyodide's CDN. Either way its sha256 must match the entry in
@@ -10,7 +10,7 @@ import { createHash } from "node:crypto";
 import { copyFile, mkdir, readFile, rename, stat, writeFile } from "node:fs/promises";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { makeSnapshot } from "./make-snapshot.mjs";
+import { makeNumpySnapshotOrWarn, makeSnapshot } from "./make-snapshot.mjs";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const pkgDir = path.join(root, "node_modules", "pyodide");
@@ -88,9 +88,17 @@ async function main() {
   const done = [];
   for (const name of PACKAGES) done.push(await installPackage(name, lock, version));
   console.log(`setup-pyodide: pyodide ${version} runtime and ${done.join(", ")} in public/pyodide/`);
-  // Made after every copy: a snapshot only restores into the very runtime that made it.
-  const { bytes } = await makeSnapshot();
-  console.log(`setup-pyodide: start-up snapshot public/pyodide/snapshot.bin (${(bytes / 2 ** 20).toFixed(0)} MB)`);
+  // Made after every copy: a snapshot only restores into the very runtime that made it. Neither
+  // may fail the install: without them the page starts the slower way.
+  try {
+    const { bytes } = await makeSnapshot();
+    console.log(`setup-pyodide: start-up snapshot public/pyodide/snapshot.bin (${(bytes / 2 ** 20).toFixed(0)} MB)`);
+  } catch (err) {
+    console.warn(
+      `setup-pyodide: WARNING: no plain start-up snapshot (${err?.message ?? err}); the page boots Python instead`,
+    );
+  }
+  console.log(`setup-pyodide: ${await makeNumpySnapshotOrWarn()}`);
 }
 
 await main();

@@ -18,12 +18,7 @@ export function mountEngine(store: Store, root: HTMLElement, onRetry?: () => voi
     const engine = store.engine.value;
     const view = engineView(engine);
     root.dataset.state = view.state;
-    root.title =
-      engine.state === "ready"
-        ? Object.entries(engine.versions)
-            .map(([name, version]) => `${name} ${version}`)
-            .join(", ") + (engine.fromSnapshot ? "; started from a memory snapshot" : "")
-        : "";
+    root.title = engine.state === "ready" ? readyTitle(engine.versions, engine.fromSnapshot) : "";
     setText(text, view.text);
     setText(percent, view.percent);
     spinner.hidden = bar.hidden = view.progress === null;
@@ -34,4 +29,11 @@ export function mountEngine(store: Store, root: HTMLElement, onRetry?: () => voi
     stop();
     root.replaceChildren();
   };
+}
+
+/** Versions, then how Python started (the worker's `start` sentence names any refused snapshot). */
+function readyTitle(versions: Record<string, string>, fromSnapshot: boolean): string {
+  const { start, ...rest } = versions;
+  const list = Object.entries(rest).map(([name, version]) => `${name} ${version}`);
+  return list.join(", ") + (start ? `; ${start}` : fromSnapshot ? "; started from a memory snapshot" : "");
 }

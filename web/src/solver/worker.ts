@@ -4,6 +4,7 @@
 // and ray fans (mode=fan) with raytri.fan.fan_bytes.
 import { loadPyodide, type PyodideAPI } from "pyodide";
 import type { FanRequest, FromWorker, SolverSource, ToWorker } from "./protocol";
+import { startPython, type StartInfo } from "./snapshot-restore";
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -50,30 +51,6 @@ function boot(options: Parameters<typeof loadPyodide>[0]): Promise<PyodideAPI> {
   return Promise.race([loadPyodide(options), failure]).finally(() => (failStart = null));
 }
 
-/**
- * The start-up snapshot (scripts/make-snapshot.mjs): Python's memory just after it started,
- * restored instead of booting (numpy is loaded after it as usual). Rejects if it is not there.
- */
-async function fetchSnapshot(indexURL: string): Promise<ArrayBuffer> {
-  const response = await fetch(`${indexURL}snapshot.bin`);
-  if (!response.ok) throw new Error(`HTTP ${response.status}`);
-  return response.arrayBuffer();
-}
-
-/** The runtime with numpy: from the snapshot when it restores, else booted from scratch. */
-async function loadRuntime(indexURL: string): Promise<{ pyodide: PyodideAPI; fromSnapshot: boolean }> {
-  // Not awaited here: the runtime's own files download alongside the snapshot.
-  const snapshot = fetchSnapshot(indexURL);
-  snapshot.catch(() => {}); // handled by loadPyodide, or moot if it fails first
-  try {
-    return { pyodide: await boot({ indexURL, packages: ["numpy"], _loadSnapshot: snapshot }), fromSnapshot: true };
-  } catch (err) {
-    // No snapshot, a damaged one, or one from another runtime build: start the normal way.
-    console.warn(`raytri: the start-up snapshot did not restore (${String(err)}); starting Python from scratch`);
-  }
-  return { pyodide: await boot({ indexURL, packages: ["numpy"] }), fromSnapshot: false };
-}
-
 /** Start-up: the runtime, the snapshot, numpy and the solver files are all requested at once. */
 async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   const t0 = performance.now();
@@ -81,9 +58,12 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
   // The solver files download while the runtime does (Pyodide fetches numpy's wheel early itself).
   const files = fetchSources(sources);
   let pyodide: PyodideAPI;
-  let fromSnapshot: boolean;
+  let start: StartInfo;
   try {
-    ({ pyodide, fromSnapshot } = await loadRuntime(indexURL));
+    // ---- start-up path (snapshot-restore.ts): numpy snapshot → plain snapshot → normal start ----
+    ({ pyodide, start } = await startPython(indexURL, files, boot));
+    Object.assign(self, { __raytriStart: start }); // read by npm run bench
+    // ---- end of start-up path ----
   } catch (err) {
     throw new Error(`Python (Pyodide) or numpy failed to load from ${indexURL}: ${String(err)}`);
   }
@@ -106,9 +86,10 @@ async function start(indexURL: string, sources: SolverSource[]): Promise<void> {
     ) as string,
   ) as Record<string, string>;
   versions.pyodide = pyodide.version;
+  versions.start = start.summary; // shown in the engine's tooltip
   exposeMemory(pyodide);
   starting = false;
-  post({ type: "ready", versions, startMs: performance.now() - t0, fromSnapshot });
+  post({ type: "ready", versions, startMs: performance.now() - t0, fromSnapshot: start.path !== "normal start" });
 }
 
 // ---- Edited solver files (the Python tab) ----
