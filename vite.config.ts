@@ -44,6 +44,12 @@ export default defineConfig({
       },
       workbox: {
         globPatterns: ["**/*.{html,js,mjs,css,py,wasm,whl,zip,json,svg,png,woff2,webmanifest}"],
+        // Not the start-up snapshots (*.bin, 31 and 43 MB), so not what only the numpy snapshot
+        // uses either (its metadata and numpy's side modules, which the wheel holds anyway):
+        // precaching the image would add ~8 MB brotli to every first visit (Workbox downloads its
+        // own revisioned copy) to save ~2 s on a start without network, which boots from the
+        // precached runtime and wheel instead.
+        globIgnores: ["**/node_modules/**", "pyodide/numpy-so/**", "pyodide/numpy-snapshot.json"],
         // pyodide.asm.wasm is about 10 MB; the numpy wheel about 3 MB.
         maximumFileSizeToCacheInBytes: 32 * 1024 * 1024,
         cleanupOutdatedCaches: true,

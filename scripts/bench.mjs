@@ -61,27 +61,57 @@ async function floorLoad() {
   return ms;
 }
 
-async function appLoads() {
+/** How the worker started (snapshot-restore.ts) and its wasm heap once ready. */
+async function workerStart(page) {
+  const worker = page.workers().find((w) => w.url().includes("worker"));
+  return worker.evaluate(() => ({ ...self.__raytriStart, wasmBytes: self.__raytriMemory().wasmBytes }));
+}
+
+/** Every file a load fetched: URL → who asked (page/worker or the service worker's precache). */
+function recordFetches(context) {
+  const fetched = new Map();
+  context.on("requestfinished", (r) => {
+    const url = new URL(r.url());
+    if (url.origin === new URL(server.url).origin && !fetched.has(url.pathname))
+      fetched.set(url.pathname, r.serviceWorker() ? "precache" : "start-up");
+  });
+  return fetched;
+}
+
+/**
+ * A cold load, then a warm one in the same context. `plain`: with the numpy snapshot refused,
+ * so the worker starts the way it did before it existed (plain snapshot, then numpy's wheel).
+ */
+async function appLoads({ plain = false, fetched = null } = {}) {
   const context = await browser.newContext({ viewport });
+  if (plain) await context.route("**/numpy-snapshot.json", (route) => route.fulfill({ status: 404 }));
+  const files = recordFetches(context);
   const page = await context.newPage();
   await page.goto(server.url);
   const interactive = await until(page, DRAGGABLE);
   const cold = await until(page, ANSWERED);
   const startMs = await page.evaluate(() => window.__raytri.store.engine.value.startMs);
+  const coldStart = await workerStart(page);
   const second = await context.newPage();
   await second.goto(server.url);
   const warm = await until(second, ANSWERED);
+  const warmStart = await workerStart(second);
+  if (fetched) for (const [k, v] of files) fetched.set(k, v);
   await context.close();
-  return { cold, warm, interactive, startMs };
+  return { cold, warm, interactive, startMs, coldStart, warmStart };
 }
 
 const floors = [];
 const loads = [];
+const plains = [];
+const firstVisit = new Map();
 for (let i = 0; i < RUNS; i++) {
   floors.push(await floorLoad());
-  loads.push(await appLoads());
+  loads.push(await appLoads({ fetched: i === 0 ? firstVisit : null }));
+  plains.push(await appLoads({ plain: true }));
   console.error(
-    `bench: load ${i + 1}/${RUNS}: floor ${floors.at(-1).toFixed(0)} ms, app ${loads.at(-1).cold.toFixed(0)} ms`,
+    `bench: load ${i + 1}/${RUNS}: floor ${floors.at(-1).toFixed(0)} ms, app ${loads.at(-1).cold.toFixed(0)} ms ` +
+      `(${loads.at(-1).coldStart.path}), warm ${loads.at(-1).warm.toFixed(0)} ms; plain path ${plains.at(-1).cold.toFixed(0)} / ${plains.at(-1).warm.toFixed(0)} ms`,
   );
 }
 
@@ -206,12 +236,19 @@ await server.close();
 
 const cold = median(loads.map((l) => l.cold));
 const floor = median(floors);
+const paths = [...new Set(loads.flatMap((l) => [l.coldStart.path, l.warmStart.path]))];
 const figures = {
+  start_path: paths.join(" + "),
+  restore_ms: Math.round(median(loads.map((l) => l.warmStart.restoreMs))),
   floor_ms: Math.round(floor),
   cold_ms: Math.round(cold),
   cold_ratio: Number((cold / floor).toFixed(3)),
   warm_ms: Math.round(median(loads.map((l) => l.warm))),
   interactive_ms: Math.round(median(loads.map((l) => l.interactive))),
+  plain_cold_ms: Math.round(median(plains.map((l) => l.cold))),
+  plain_warm_ms: Math.round(median(plains.map((l) => l.warm))),
+  worker_wasm_bytes: median(loads.map((l) => l.warmStart.wasmBytes)),
+  plain_worker_wasm_bytes: median(plains.map((l) => l.warmStart.wasmBytes)),
   drag_p50_ms: Number(percentile(latencies, 0.5).toFixed(1)),
   drag_p95_ms: Number(percentile(latencies, 0.95).toFixed(1)),
   frames_dropped: framesDropped,
@@ -231,6 +268,16 @@ const rows = [
   ["cold_ratio", figures.cold_ratio, "cold_ms / floor_ms"],
   ["warm_ms", figures.warm_ms, "second load in the same context (HTTP cache)"],
   ["interactive_ms", figures.interactive_ms, "navigation → a handle can be dragged"],
+  ["start_path", figures.start_path, "how the worker started Python (snapshot-restore.ts)"],
+  ["restore_ms", figures.restore_ms, "loadPyodide of that path in the worker, warm (median)"],
+  [
+    "plain_cold_ms",
+    figures.plain_cold_ms,
+    "the app with the numpy snapshot refused (plain snapshot, then numpy's wheel)",
+  ],
+  ["plain_warm_ms", figures.plain_warm_ms, "the same, second load"],
+  ["worker_wasm_bytes", figures.worker_wasm_bytes, "Pyodide's wasm memory once ready"],
+  ["plain_worker_wasm_bytes", figures.plain_worker_wasm_bytes, "the same on the plain path"],
   ["drag_p50_ms", figures.drag_p50_ms, `pointer move → Python's value in the DOM (${latencies.length} of 600 moves)`],
   ["drag_p95_ms", figures.drag_p95_ms, ""],
   [
@@ -252,5 +299,35 @@ const rows = [
 console.log(`\nRay–Triangle Lab benchmark — ${machine}\n`);
 console.log("| figure | value | what |\n|---|---:|---|");
 for (const [name, value, what] of rows) console.log(`| ${name} | ${value} | ${what} |`);
+
+// What a first visit downloads (one cold load, the service worker's precache included), by file:
+// as stored and as sent (the .br the build writes, when the server has one).
+const size = (file) => (existsSync(file) ? statSync(file).size : null);
+const kb = (n) => (n === null ? "–" : (n / 1024).toFixed(0));
+const visit = [...firstVisit].map(([pathname, who]) => {
+  const file = join("dist", decodeURIComponent(pathname === "/" ? "/index.html" : pathname));
+  const raw = size(file);
+  return { pathname, who, raw, br: size(`${file}.br`) ?? raw };
+});
+visit.sort((a, b) => (b.raw ?? 0) - (a.raw ?? 0));
+console.log("\nFirst visit, by file (KiB):\n\n| file | fetched by | raw | brotli |\n|---|---|---:|---:|");
+for (const v of visit) console.log(`| ${v.pathname} | ${v.who} | ${kb(v.raw)} | ${kb(v.br)} |`);
+for (const who of ["start-up", "precache"]) {
+  const some = visit.filter((v) => v.who === who);
+  const sum = (k) => some.reduce((t, v) => t + (v[k] ?? 0), 0);
+  console.log(`| **${who}, ${some.length} files** | | ${kb(sum("raw"))} | ${kb(sum("br"))} |`);
+}
+figures.first_visit_kib = Object.fromEntries(
+  ["start-up", "precache"].map((who) => {
+    const some = visit.filter((v) => v.who === who);
+    return [
+      who,
+      {
+        raw: Math.round(some.reduce((t, v) => t + (v.raw ?? 0), 0) / 1024),
+        br: Math.round(some.reduce((t, v) => t + (v.br ?? 0), 0) / 1024),
+      },
+    ];
+  }),
+);
 console.log("");
 console.log(JSON.stringify(figures));

@@ -63,7 +63,7 @@ test("Python starts from the numpy snapshot: no wheel downloaded, answers as Pyt
   expect(seen.filter((w) => /snapshot/.test(w))).toEqual([]);
 });
 
-test("after a restore, an edited solver that imports more of numpy runs: the wheel's files unpack on demand", async ({
+test("after a restore, an edited solver that imports more of numpy runs: the files unpack on demand", async ({
   page,
 }) => {
   const wheels: string[] = [];
@@ -72,8 +72,11 @@ test("after a restore, an edited solver that imports more of numpy runs: the whe
   const scene = await settledScene(page);
   expect(wheels).toEqual([]); // nothing unpacked before "ready"
   const web = readFileSync("py/raytri/web.py", "utf8");
-  // numpy.polynomial is not imported in the snapshot, and its files are not in its memory.
-  const edited = `${web}\nimport numpy.polynomial\n\nassert list(numpy.polynomial.Polynomial([1, 2, 3]).deriv().coef) == [2, 6]\n`;
+  // numpy.ctypeslib is not imported in the snapshot, and no numpy file is in its memory. (A small
+  // one: the first compile after a restore is slow on a busy machine and the client's watchdog is 5 s.)
+  const edited =
+    `${web}\nimport ctypes\nimport numpy.ctypeslib\n\n` +
+    "assert numpy.ctypeslib.as_array((ctypes.c_double * 2)(1, 2)).tolist() == [1.0, 2.0]\n";
   const outcome = await page.evaluate(
     ([files, scene]) =>
       (

@@ -63,19 +63,28 @@ async function compileSideModule(url: string): Promise<WebAssembly.Module> {
   }
 }
 
-/** Python snippet: numpy's files are not in the image; they are unpacked on the first import that needs one. */
+/**
+ * Python: numpy's files are not in the image. The first import of a numpy submodule the image
+ * lacks unpacks that subpackage's files from the wheel (fetched once, kept in memory), then the
+ * normal finders find it.
+ */
 const LAZY_FILES = `
 import sys
 class _NumpyFiles:
     def __init__(self, fetch, site):
-        self.fetch, self.site = fetch, site
+        self.fetch, self.site, self.wheel, self.done = fetch, site, None, set()
     def find_spec(self, name, path=None, target=None):
-        if name.partition(".")[0] != "numpy":
+        parts = name.split(".")
+        if parts[0] != "numpy" or len(parts) < 2 or parts[1] in self.done:
             return None
-        sys.meta_path.remove(self)
+        self.done.add(parts[1])
         import importlib, io, zipfile
-        with zipfile.ZipFile(io.BytesIO(self.fetch().to_bytes())) as wheel:
-            wheel.extractall(self.site)
+        if self.wheel is None:
+            self.wheel = zipfile.ZipFile(io.BytesIO(self.fetch().to_bytes()))
+        top = "numpy/" + parts[1]
+        # not the .so files: every one is loaded already
+        wanted = [n for n in self.wheel.namelist() if n.startswith((top + "/", top + ".")) and not n.endswith(".so")]
+        self.wheel.extractall(self.site, wanted)
         importlib.invalidate_caches()
         return None
 sys.meta_path.insert(0, _NumpyFiles(_raytri_fetch_wheel, _raytri_site))
