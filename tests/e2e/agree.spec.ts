@@ -131,6 +131,8 @@ test("1,000 random scenes: the worker (Pyodide) and CPython give the same to_dic
   test.setTimeout(300_000);
   const scenes = randomScenes(1000);
   await openApp(page);
+  // Python restored from the numpy snapshot (numpy and raytri imported before it was taken).
+  await expect(page.getByTestId("engine")).toHaveAttribute("title", /memory snapshot with numpy and raytri inside/);
   // Through the app's worker, with the client's ask() (no redraw per scene).
   const web = await page.evaluate(async (scenes) => {
     const solver = (window as unknown as { __raytri: { solver: { ask(s: unknown): Promise<string> } } }).__raytri

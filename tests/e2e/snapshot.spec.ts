@@ -77,14 +77,19 @@ test("after a restore, an edited solver that imports more of numpy runs: the fil
   const edited =
     `${web}\nimport ctypes\nimport numpy.ctypeslib\n\n` +
     "assert numpy.ctypeslib.as_array((ctypes.c_double * 2)(1, 2)).tolist() == [1.0, 2.0]\n";
-  const outcome = await page.evaluate(
-    ([files, scene]) =>
-      (
-        window as unknown as { __raytri: { solver: { loadSolver(f: unknown, s: unknown): Promise<unknown> } } }
-      ).__raytri.solver.loadSolver(files, scene),
-    [{ "web.py": edited }, scene] as const,
-  );
-  expect(outcome).toEqual({ ok: true });
+  const load = (text: string) =>
+    page.evaluate(
+      ([files, scene]) =>
+        (
+          window as unknown as { __raytri: { solver: { loadSolver(f: unknown, s: unknown): Promise<unknown> } } }
+        ).__raytri.solver.loadSolver(files, scene),
+      [{ "web.py": text }, scene] as const,
+    );
+  // The first compile after a restore also compiles CPython's compiler (V8 compiles wasm lazily):
+  // an unchanged file first, so a busy machine stays inside the client's 5 s watchdog.
+  expect(await load(web)).toEqual({ ok: true });
+  expect(wheels).toEqual([]);
+  expect(await load(edited)).toEqual({ ok: true });
   expect(wheels).toHaveLength(1);
   await answersCorrectly(page);
 });
@@ -139,6 +144,7 @@ const numpyCases: [string, RegExp, (page: Page) => Promise<unknown>][] = [
 
 for (const [what, reason, arrange] of numpyCases) {
   test(`a numpy snapshot ${what}: the plain snapshot starts Python, said once, and it answers`, async ({ page }) => {
+    test.setTimeout(150_000); // two starts, one after the other
     const seen = warnings(page);
     await arrange(page);
     await openApp(page);
@@ -181,6 +187,7 @@ for (const [what, body] of plainCases) {
   test(`no numpy snapshot and a plain snapshot that is ${what}: Python starts the normal way and answers`, async ({
     page,
   }) => {
+    test.setTimeout(150_000); // three starts, one after the other
     const seen = warnings(page);
     const replacement = body ? await body(page) : null;
     await page.route(NUMPY_META, (route) => route.fulfill({ status: 404 }));
