@@ -13,12 +13,13 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from . import tolerance
+from . import tolerance as tol
 from .convert import Vec3, plain, scalar, vec3
-from .validate import as_vector, check_length
+from .many import Scene
+from .validate import as_vector
 
-# Each edge as (name, start vertex, end vertex).
-_EDGES = (("e12", "v1", "v2"), ("e13", "v1", "v3"), ("e23", "v2", "v3"))
+# Each edge's start and end vertex.
+_EDGES = {"e12": ("v1", "v2"), "e13": ("v1", "v3"), "e23": ("v2", "v3")}
 
 
 @dataclass(frozen=True)
@@ -42,9 +43,12 @@ class ClosestPoint:
     u, v : float or None
         The foot's barycentric coordinates.
     region : str or None
-        Where the closest point is: ``"face"`` (the foot, inside the triangle within
-        tolerance), an edge ``"e12"``, ``"e13"``, ``"e23"`` or a vertex ``"v1"``, ``"v2"``,
-        ``"v3"`` (when the clamp onto an edge lands on its end, within tolerance).
+        Where the closest point is: ``"face"`` (the foot, inside the triangle or on its
+        boundary, exactly), an edge ``"e12"``, ``"e13"``, ``"e23"`` or a vertex ``"v1"``, ``"v2"``,
+        ``"v3"`` (when the clamp onto an edge lands on its end, exactly).
+    decided_by : str or None
+        ``"float"`` or ``"exact"``: whether fractions were needed for the region (None when
+        degenerate).
     """
 
     status: str
@@ -55,6 +59,7 @@ class ClosestPoint:
     u: float | None
     v: float | None
     region: str | None
+    decided_by: str | None = None
 
     def to_dict(self) -> dict[str, object]:
         """Return the result as a JSON-ready dict (floats, lists, str, None)."""
@@ -86,10 +91,13 @@ def closest_point(P: object, v1: object, v2: object, v3: object) -> ClosestPoint
 
     Notes
     -----
-    The foot is inside under the same inclusive, rounding-aware test as a ray's crossing
-    (:func:`raytri.tolerance.classify`). On an edge the clamp parameter t is snapped to a
-    vertex when it is within its own rounding bound of 0 or 1
-    (:func:`raytri.tolerance.segment_tolerance`), so vertex names win there too.
+    The region is exact for the numbers as written (:mod:`raytri.tolerance`): the foot is
+    inside under the lecture's inclusive test, with r = n (u, v do not depend on r's
+    length, and n is rational where n̂ is not); outside, the closest point is on an edge or
+    at a vertex by the signs of six dot products (P − a)·(b − a), the Voronoi regions of the
+    triangle's edges and vertices (Ericson, *Real-Time Collision Detection*, §5.1.5), vertex
+    names winning at the ends. Each sign is settled by floats with a proven bound, or by
+    fractions when the bound does not settle it.
 
     Accuracy: n = e12 × e13 loses relative accuracy like EPS / sin θ, θ the angle at v1, and
     so do n̂, the foot and the distance. That matters only for slivers near the degenerate
@@ -112,53 +120,96 @@ def closest_point(P: object, v1: object, v2: object, v3: object) -> ClosestPoint
 def _solve(P: np.ndarray, vertices: dict[str, np.ndarray]) -> ClosestPoint:
     """Do the work of :func:`closest_point` on checked float64 vectors."""
     v1, v2, v3 = vertices.values()
-    e12, e13 = v2 - v1, v3 - v1
-    check_length("e12 = v2 − v1", e12, allow_zero=True)
-    check_length("e13 = v3 − v1", e13, allow_zero=True)
-    n = np.cross(e12, e13)
-    if tolerance.is_degenerate(e12, e13, n):
+    scene = Scene(P, v1, v2, v3)
+    if scene.degenerate:
         return ClosestPoint("degenerate", None, None, None, None, None, None, None)
-    n_hat = n / np.linalg.norm(n)
-    matrix, rhs = np.column_stack((-n_hat, e12, e13)), P - v1
-    inverse = np.linalg.inv(matrix)
-    alpha, u, v = inverse @ rhs
-    _, tol_u, tol_v = tolerance.solution_tolerance(inverse, matrix, rhs)
+    n_hat = scene.n / np.linalg.norm(scene.n)
+    numbers = scene.rays(n_hat[None, :], decide=False)
+    alpha, u, v = (float(x[0]) for x in (numbers.alpha, numbers.u, numbers.v))
     foot = P + alpha * n_hat
-    inside, _ = tolerance.classify(u, v, tol_u, tol_v)
-    if inside:
-        closest, region = foot, "face"
+    region, by = _region(scene, P, vertices)
+    if region == "face":
+        closest = foot
+    elif region in vertices:
+        closest = vertices[region]
     else:
-        closest, region = _nearest_on_edges(P, vertices)
+        a, b = (vertices[name] for name in _EDGES[region])
+        e = b - a
+        closest = a + min(max(float((P - a) @ e / (e @ e)), 0.0), 1.0) * e
     return ClosestPoint(
         status="ok",
-        distance=scalar("distance", np.linalg.norm(P - closest)),
+        distance=scalar("distance", _length(P - closest)),
         closest=vec3("closest", closest),
         foot=vec3("foot", foot),
         alpha=scalar("alpha", alpha),
         u=scalar("u", u),
         v=scalar("v", v),
         region=region,
+        decided_by=by,
     )
 
 
-def _nearest_on_edges(P: np.ndarray, vertices: dict[str, np.ndarray]) -> tuple[np.ndarray, str]:
-    """Return the nearest point to P on the three edges, and its region name."""
-    candidates = [
-        _nearest_on_segment(P, vertices[a], vertices[b], edge, a, b) for edge, a, b in _EDGES
-    ]
-    # On a tie (P nearest a vertex shared by two edges) the first edge's answer is kept.
-    return min(candidates, key=lambda candidate: np.linalg.norm(P - candidate[0]))
+def _length(x: np.ndarray) -> float:
+    """|x| without overflow in the squares (P may be 1e300 away)."""
+    return float(np.hypot(np.hypot(x[0], x[1]), x[2]))
 
 
-def _nearest_on_segment(
-    P: np.ndarray, a: np.ndarray, b: np.ndarray, edge: str, a_name: str, b_name: str
-) -> tuple[np.ndarray, str]:
-    """Clamp P onto the segment a b: the nearest point and ``edge``, ``a_name`` or ``b_name``."""
-    e = b - a
-    t = float((P - a) @ e / (e @ e))
-    tol_t = tolerance.segment_tolerance(P, a, b, t)
-    if t <= tol_t:
-        return a, a_name
-    if t >= 1 - tol_t:
-        return b, b_name
-    return a + t * e, edge
+def _region(scene: Scene, P: np.ndarray, vertices: dict) -> tuple[str, str]:
+    """Return the exact region, and whether floats settled it."""
+    n, En = scene.scaled_n, scene.scaled_n_error
+    # r = n itself, with its own error bound, so that its exact value is n (not n̂).
+    rays = scene.rays(np.array([n]), np.array([En]), exact_r=lambda: scene.exact().n)
+    by_float = bool(rays.by_float[0])
+    if rays.code[0] == 0:
+        return "face", "float" if by_float else "exact"
+    if by_float:
+        d, s, t, w = (tol.sign(float(x[0])) for x in rays.scaled)
+        foot = (s * d, t * d, w * d)
+    else:
+        d, s, t, w = scene.exact().ray(scene.exact().n)
+        foot = tuple(tol.sign(x) * tol.sign(d) for x in (s, t, w))
+    ends, ends_by_float = _ends(scene, P, vertices)
+    by = "float" if by_float and ends_by_float else "exact"
+    return _voronoi(foot, ends), by
+
+
+def _ends(scene: Scene, P: np.ndarray, vertices: dict) -> tuple[tuple[int, ...], bool]:
+    """Signs of (P−v1)·e12, (P−v1)·e13, (P−v2)·e12, (P−v2)·e23, (P−v3)·e13, (P−v3)·e23."""
+    _, w2, w3 = (tuple(float(c) for c in x) for x in vertices.values())
+    vec = dict(scene.scaled_vectors)
+    e23 = tol.sub(w3, w2)
+    err = tuple(a + b for a, b in zip(tol.decimal_error(w2), tol.decimal_error(w3), strict=True))
+    vec["e23"] = tol.scaled(e23, err, tol.exponent(e23))
+    pairs = (("b", 1, "e12"), ("b", 1, "e13"), ("a2", -1, "e12"), ("a2", -1, "e23"))
+    pairs += (("a3", -1, "e13"), ("a3", -1, "e23"))
+    signs, settled = [], not (scene.tiny or tol.has_tiny(vec["e23"][0]))
+    for start, flip, edge in pairs:
+        (x, ex), (y, ey) = vec[start], vec[edge]
+        value = tol.dot(x, y)
+        settled = settled and tol.settled(value, tol.bound(x, ex, y, ey))
+        signs.append(flip * tol.sign(value))
+    if settled:
+        return tuple(signs), True
+    exact = scene.exact()
+    Pf, w1, w2, w3 = ([tol.exact(c) for c in x] for x in (P, *vertices.values()))
+    e = {"e12": exact.e12, "e13": exact.e13, "e23": tol._sub(w3, w2)}
+    starts = {"b": tol._sub(Pf, w1), "a2": tol._sub(w2, Pf), "a3": tol._sub(w3, Pf)}
+    signs = [flip * tol.sign(tol._dot(starts[name], e[edge])) for name, flip, edge in pairs]
+    return tuple(signs), False
+
+
+def _voronoi(foot: tuple[int, int, int], ends: tuple[int, ...]) -> str:
+    """Return the region of a point whose foot is outside, from exact signs (vertices first)."""
+    su, sv, _ = foot
+    d1, d2, d3, d4, d5, d6 = ends
+    if d1 <= 0 and d2 <= 0:
+        return "v1"
+    if d3 >= 0 and d4 <= 0:
+        return "v2"
+    if sv <= 0 and d1 >= 0 and d3 <= 0:
+        return "e12"
+    if d5 >= 0 and d6 >= 0:
+        return "v3"
+    if su <= 0 and d2 >= 0 and d5 <= 0:
+        return "e13"
+    return "e23"  # the remaining region: w ≤ 0, (P−v2)·e23 ≥ 0, (P−v3)·e23 ≤ 0

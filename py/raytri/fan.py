@@ -5,12 +5,13 @@ after a call (it destroys the one proxy the call returns) and the arrays reach t
 typed arrays without a per-number conversion.
 """
 
-import json
-
 import numpy as np
 
 from .many import intersect_many
-from .validate import as_vector
+from .web import parse_scene
+
+#: The item type of each array of :func:`fan_bytes`'s answer (little-endian).
+DTYPES = {"alpha": "<f8", "u": "<f8", "v": "<f8", "point": "<f4", "code": "u1", "behind": "u1"}
 
 
 def layout(n_rays: int) -> dict[str, tuple[int, int]]:
@@ -58,26 +59,34 @@ def fan_bytes(scene_json: str, directions: object) -> bytes:
 
     Raises
     ------
-    ValueError
-        If the directions are not a whole number of float64 triples, or an input is invalid.
+    TypeError, ValueError
+        If the scene is not JSON with P, v1, v2, v3 (:func:`raytri.web.parse_scene`), the
+        directions are not a whole number of float64 triples, or an input is invalid.
     """
     if hasattr(directions, "to_bytes"):  # a JsProxy of a Uint8Array, copied once
         directions = directions.to_bytes()
-    scene = json.loads(scene_json)
-    if not isinstance(scene, dict):
-        raise ValueError("the scene must be a JSON object")
-    P, v1, v2, v3 = (scene.get(key) for key in ("P", "v1", "v2", "v3"))
+    P, v1, v2, v3 = parse_scene(scene_json, ("P", "v1", "v2", "v3"))
     if len(directions) % 24:
         raise ValueError("the directions must be whole float64 triples")
     R = np.frombuffer(directions, dtype="<f8").reshape(-1, 3)
-    many = intersect_many(as_vector("P", P), R, v1, v2, v3)
-    return b"".join(
-        (
-            many.alpha.astype("<f8").tobytes(),
-            many.u.astype("<f8").tobytes(),
-            many.v.astype("<f8").tobytes(),
-            many.point.astype("<f4").tobytes(),
-            many.code.astype(np.uint8).tobytes(),
-            many.behind.astype(np.uint8).tobytes(),
-        )
-    )
+    many = intersect_many(P, R, v1, v2, v3)
+    n = len(R)
+    out = np.empty(38 * n, dtype=np.uint8)
+    arrays = {
+        "alpha": many.alpha,
+        "u": many.u,
+        "v": many.v,
+        "point": many.point,
+        "code": many.code,
+        "behind": many.behind,
+    }
+    for name, (offset, count) in layout(n).items():
+        dtype = DTYPES[name]
+        part = out[offset : offset + count * np.dtype(dtype).itemsize].view(dtype)
+        if name == "point":  # x y z per ray, from (3, N) columns: three 1-D strided copies
+            xyz = part.reshape(n, 3)
+            for axis, column in enumerate(arrays[name].T):
+                xyz[:, axis] = column
+        else:
+            part[:] = arrays[name]
+    return out.tobytes()

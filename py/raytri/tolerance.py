@@ -1,191 +1,304 @@
-"""Tolerances: when a triangle is degenerate, a ray parallel, a crossing on the boundary.
+"""Exact verdicts: floating point decides when its proven error bound allows, fractions else.
 
-Every test here is invariant under scaling the whole scene: multiplying every coordinate of
-P, r, v1, v2, v3 by the same factor (a power of two, so the scaling itself is exact) gives the
-same verdict, because each test compares quantities of the same physical dimension.
+Every verdict (inside / outside, which edge or vertex, behind, parallel, degenerate) is the one
+exact arithmetic gives for the numbers of the scene **as written**: each coordinate is read as
+its shortest decimal form, ``Fraction(repr(x))``, so 0.1 is 1/10 (what was typed, and what
+JavaScript sends as JSON). The verdict is a matter of five signs. With a_i = v_i − P,
+b = P − v1 and n = e12 × e13, Cramer's rule for the lecture's system gives
 
-Two kinds of tolerance are used.
+    d = r·n,  s = r·(b × e13),  t = r·(e12 × b),  w = r·(a2 × a3) = d − s − t,  g = b·n,
 
-* **Angles** (degenerate triangle, parallel ray) use a fixed relative threshold,
-  :data:`ANGLE_TOL`, on the sine of an angle.
-* **Barycentric coordinates** (inside, boundary, behind) use a computed bound on the
-  rounding error of α, u and v themselves (:func:`solution_tolerance`), because how far
-  rounding moves u depends on the scene: on the condition of the matrix, and on how far the
-  ray's origin is compared with the size of the triangle. A fixed number such
-  as 1e-12 is far too loose for a unit triangle near the origin (rounding there is ~1e-16) and
-  too tight for a ray fired from a million triangle-widths away (rounding there is ~1e-10).
+    α = −g / d,   u = s / d,   v = t / d,   1 − u − v = w / d.
+
+So the ray is parallel when d = 0, the crossing is inside when s, t, w all have the sign of d
+(or are 0), on an edge or at a vertex when some of them are 0, and behind P when g has the sign
+of d. The triangle is degenerate when n = 0.
+
+**The float path.** Each of these triple products is computed in float64 together with a
+proven bound B on its distance from the exact value (:func:`cross`, :func:`dot`):
+input rounding of the decimals (|decimal − float| ≤ half an ulp, 0 when the float *is* the
+decimal), the rounding of e12 = v2 − v1 etc. (|fl(x − y) − (x − y)| ≤ u |fl(x − y)|), of the
+cross products (γ₂ per component) and of the dot products (γ₃), with u = 2⁻⁵³ and
+γ_k = k u / (1 − k u) (Higham, *Accuracy and Stability of Numerical Algorithms*, §3.1). A sign
+is settled when |value| > B, or when B = 0 (then the value is exact: every term is 0). The
+bound is evaluated in floating point too, so it is multiplied by :data:`SAFETY` = 1 + 2⁻⁴⁰,
+which covers its own rounding (at most ~20 operations, each off by ≤ u, all terms ≥ 0).
+
+The bound holds without underflow: each vector is first scaled by a power of two (exact) to
+a largest entry in [½, 1), which also keeps P = 1e300 from overflowing, and a scene or ray
+with a non-zero entry below :data:`TINY` = 2⁻²⁹⁰ of its vector's largest, after scaling, is
+decided exactly instead. Above it every product of three entries is ≥ 2⁻⁹⁵⁰ and no operation
+leaves the normal range.
+
+**The exact path** (:class:`Exact`) runs only when a sign is not settled, i.e. when the crossing
+is within its error bound of an edge, a vertex, the plane of P or of the ray, or n within its
+bound of 0: the same five signs in ``fractions.Fraction``. It costs about 50 µs per ray in
+CPython (a few hundred in Pyodide); scenes away from every boundary never run it. Rays of an
+integer scene aimed exactly at a vertex or an edge are usually settled by the float path too,
+because their bounds are 0.
 """
+
+import math
+from decimal import Decimal
+from fractions import Fraction
 
 import numpy as np
 
 #: Machine epsilon of float64, 2**-52 ≈ 2.2e-16.
 EPS = float(np.finfo(np.float64).eps)
 
-#: Sine threshold for the two angle tests.
-#:
-#: * degenerate: ``|n| <= ANGLE_TOL * |e12| * |e13|``, i.e. sin(angle between e12 and e13)
-#:   ≤ 1e-12;
-#: * parallel: ``|r·n| <= ANGLE_TOL * |r| * |n|``, i.e. sin(angle between r and the plane)
-#:   ≤ 1e-12.
-#:
-#: Why 1e-12: vertices typed as decimals that are collinear on paper (0.1, 0.2, 0.3 …) are
-#: collinear in floating point only up to rounding, ~1e-16 times the ratio of the
-#: coordinates to the triangle's size; 1e-12 catches them unless that ratio exceeds ~1e3.
-#: Below 1e-12 the matrix's condition number exceeds ~1e12, so α, u, v would keep at most
-#: ~4 significant digits, which is not a meaningful answer. Above it, a "nearly parallel"
-#: ray or a thin sliver triangle is solved normally, with a huge inverse and ``cond``.
-ANGLE_TOL = 1e-12
+#: The unit roundoff u = 2**-53: |fl(x ∘ y) − x ∘ y| ≤ u |fl(x ∘ y)| for + − × ÷.
+UNIT = EPS / 2
 
-#: Safety factor K in :func:`solution_tolerance` and :func:`segment_tolerance`. Against exact
-#: rational arithmetic (40,000 random scenes: slivers, nearly parallel rays, far origins,
-#: integer and decimal inputs) the worst error seen was 0.8 * EPS * bound; K = 16 leaves a
-#: 20x margin for a rounded direction such as r = v1 − P and for scenes the tests have not
-#: met. (Pyodide's numpy and CPython's differ in the last bits of the inverse; measured,
-#: the difference stays under 2% of the tolerance, so their verdicts agree.)
-ROUNDING_FACTOR = 16.0
+#: Entries (and error bounds) below this fraction of their vector's largest entry, after
+#: scaling, send the scene or the ray to the exact path: see the module docstring.
+TINY = 2.0**-290
+
+#: Covers the rounding of the bound's own evaluation (see the module docstring).
+SAFETY = 1 + 2.0**-40
 
 
-def is_degenerate(e12: np.ndarray, e13: np.ndarray, n: np.ndarray) -> bool:
-    """Tell whether the triangle has no area (collinear or coincident vertices).
+def gamma(k: int) -> float:
+    """Return γ_k = k u / (1 − k u), the bound on the relative error of k roundings."""
+    return k * UNIT / (1 - k * UNIT)
 
-    Parameters
-    ----------
-    e12, e13 : numpy.ndarray
-        Edge vectors v2 − v1 and v3 − v1.
-    n : numpy.ndarray
-        Their cross product e12 × e13.
 
-    Returns
-    -------
-    bool
-        True when ``|n| <= ANGLE_TOL * |e12| * |e13|``; always True when an edge is zero.
+def exact(x: float) -> Fraction:
+    """Return the number as written: the shortest decimal that reads back as ``x``."""
+    return Fraction(repr(float(x)))
+
+
+def decimal_error(vector: np.ndarray) -> tuple[float, float, float]:
+    """Bound |decimal − float| for the 3 numbers: 0 where the float is exactly its decimal.
+
+    The shortest decimal lies in the float's rounding interval, so it is within half an ulp
+    (one ulp for subnormals, whose half may not be representable).
     """
-    return bool(np.linalg.norm(n) <= ANGLE_TOL * np.linalg.norm(e12) * np.linalg.norm(e13))
+    out = []
+    for x in vector:
+        x = float(x)
+        if (abs(x) < 2.0**53 and x == int(x)) or Decimal(repr(x)) == Decimal(
+            x
+        ):  # Decimal(x) is the exact binary
+            out.append(0.0)
+        else:
+            out.append(math.ulp(x) / 2 if abs(x) >= 2.0**-1021 else math.ulp(x))
+    return out[0], out[1], out[2]
 
 
-def is_parallel(r: np.ndarray, n: np.ndarray) -> bool:
-    """Tell whether the ray direction lies in (or parallel to) the triangle's plane.
+Vec = tuple[float, float, float]
 
-    Parameters
-    ----------
-    r : numpy.ndarray
-        Ray direction, non-zero.
-    n : numpy.ndarray
-        Normal e12 × e13 of a non-degenerate triangle.
 
-    Returns
-    -------
-    bool
-        True when ``|r·n| <= ANGLE_TOL * |r| * |n|``. Note ``r·n = -det([-r e12 e13])``.
+def exponent(x: Vec) -> int:
+    """Return k such that 2^k x has its largest |entry| in [½, 1) (k ≤ 1000: no overflow)."""
+    largest = max(abs(x[0]), abs(x[1]), abs(x[2]))
+    if largest == 0.0 or not math.isfinite(largest):
+        return 0
+    return min(-math.frexp(largest)[1], 1000)
+
+
+def has_tiny(x: Vec) -> bool:
+    """Whether a non-zero entry is below :data:`TINY`."""
+    return any(0 < abs(c) < TINY for c in x)
+
+
+def sub(x: Vec, y: Vec) -> Vec:
+    """X − y in floating point."""
+    return (x[0] - y[0], x[1] - y[1], x[2] - y[2])
+
+
+def scaled(x: Vec, error: Vec, k: int) -> tuple[Vec, Vec]:
+    """Scale a computed difference and the bound on its error by 2^k.
+
+    ``error`` bounds the input part of the error (decimal rounding of the inputs), unscaled;
+    the rounding of the subtraction that made ``x`` is added here as u |x'|. A non-zero error
+    that would fall below :data:`TINY` is raised to it (an overestimate, so still a bound) so
+    that no later product underflows.
     """
-    return bool(abs(r @ n) <= ANGLE_TOL * np.linalg.norm(r) * np.linalg.norm(n))
+    scale = 2.0**k
+    xs = (x[0] * scale, x[1] * scale, x[2] * scale)
+    es = tuple(
+        UNIT * abs(c) + (max(e * scale, TINY) if e > 0 else 0.0)
+        for c, e in zip(xs, error, strict=True)
+    )
+    return xs, es
 
 
-def solution_tolerance(inverse: np.ndarray, matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """Bound the rounding error of the solution x = (α, u, v) = inverse @ rhs.
+def _abs_cross(a: Vec, b: Vec) -> Vec:
+    """Return the cross product's terms in absolute value: (a1 b2 + a2 b1, …) for a, b ≥ 0."""
+    return (a[1] * b[2] + a[2] * b[1], a[2] * b[0] + a[0] * b[2], a[0] * b[1] + a[1] * b[0])
 
-    With ``A = |inverse|`` and ``b = |rhs|`` (elementwise), and ``S`` the 3×3 matrix whose
-    every entry in column j is the largest ``|matrix[i, j]|`` of that column::
 
-        tol = K * EPS * A @ (b + S @ (A @ b))
+def cross(y: Vec, ey: Vec, z: Vec, ez: Vec) -> tuple[Vec, Vec]:
+    """Compute y × z and a componentwise bound on its distance from the exact cross product.
 
-    The inputs P, r, v1, v2, v3 are taken as exact. Each entry of rhs = P − v1 is then
-    exact or one rounding away, which moves x by at most ``EPS * A @ b``. The computed
-    inverse is off by at most about ``EPS * A @ |L| @ |U| @ A`` (L U the pivoted factors
-    numpy inverts with), and since pivoting only mixes rows, ``|L| @ |U|`` is bounded by the
-    column maxima S, not by ``|matrix|``: a zero entry does not stay error-free. Applied to
-    rhs this gives ``EPS * A @ S @ A @ b``, which also covers a relative EPS change of the
-    matrix (``A @ S @ |x|``, as ``|x| <= A @ b``), e.g. the rounding of the edges
-    e12 = v2 − v1, e13 = v3 − v1 or of a direction computed as r = v1 − P. The factor K
-    (:data:`ROUNDING_FACTOR`) covers the constants of the 3×3 factorization.
-
-    The bound is dimensionless: scaling the scene, or any one column of the matrix, does not
-    change it. It grows with the condition of the matrix, as real rounding does: for a unit
-    triangle near the origin and a ray from a few units away it is ~1e-15; for a nearly
-    parallel ray it can be large, which is honest, since then u and v really are uncertain.
-
-    Parameters
-    ----------
-    inverse : numpy.ndarray
-        The computed 3×3 inverse of ``matrix``.
-    matrix : numpy.ndarray
-        The matrix [−r e12 e13].
-    rhs : numpy.ndarray
-        The right-hand side P − v1.
-
-    Returns
-    -------
-    numpy.ndarray
-        Tolerances (tol_α, tol_u, tol_v); each is at least K·EPS·|x_i|.
+    ``ey``, ``ez`` bound the distance of the computed y, z from the exact ones. Returns
+    ``(c, ec)`` with ``|c − ỹ × z̃| ≤ γ₂ |y|×|z| + ey×(|z| + ez) + |y|×ez`` (the ×
+    of absolute values, :func:`_abs_cross`), by the triangle inequality on
+    y z − ỹ z̃ = (y − ỹ) z + ỹ (z − z̃) per term.
     """
-    size = np.abs(inverse)
-    columns = np.broadcast_to(np.max(np.abs(matrix), axis=0), (3, 3))
-    spread = size @ np.abs(rhs)
-    return ROUNDING_FACTOR * EPS * (size @ (np.abs(rhs) + columns @ spread))
+    c = (y[1] * z[2] - y[2] * z[1], y[2] * z[0] - y[0] * z[2], y[0] * z[1] - y[1] * z[0])
+    ay, az = (abs(y[0]), abs(y[1]), abs(y[2])), (abs(z[0]), abs(z[1]), abs(z[2]))
+    g2 = gamma(2)
+    a1, a2 = _abs_cross(ay, az), _abs_cross(ey, (az[0] + ez[0], az[1] + ez[1], az[2] + ez[2]))
+    a3 = _abs_cross(ay, ez)
+    ec = (g2 * a1[0] + a2[0] + a3[0], g2 * a1[1] + a2[1] + a3[1], g2 * a1[2] + a2[2] + a3[2])
+    return c, ec
 
 
-def classify(u: float, v: float, tol_u: float, tol_v: float) -> tuple[bool, str | None]:
-    """Apply the lecture's inclusive test 0 ≤ u ≤ 1, 0 ≤ v ≤ 1, u + v ≤ 1, within tolerance.
+def weights(c: Vec, ec: Vec) -> tuple[Vec, Vec]:
+    """Return (W1, W2) with the bound of fl(r·c) being ``|r|·W1 + er·W2``.
+
+    With ``er`` the bound on r's error: |fl(r·c) − r̃·c̃| ≤ γ₃ |r|·|c| + er·|c| + (|r| + er)·ec,
+    from r c − r̃ c̃ = (r − r̃)·c + r̃·(c − c̃), any order of summation, with or without FMA.
+    """
+    g3 = gamma(3)
+    size = (abs(c[0]), abs(c[1]), abs(c[2]))
+    W1 = (g3 * size[0] + ec[0], g3 * size[1] + ec[1], g3 * size[2] + ec[2])
+    return W1, (size[0] + ec[0], size[1] + ec[1], size[2] + ec[2])
+
+
+def dot(x, c) -> float:
+    """x·c summed in a fixed order (the same bits in every build); rows of x if an array."""
+    if isinstance(x, np.ndarray):
+        return x[:, 0] * c[0] + x[:, 1] * c[1] + x[:, 2] * c[2]
+    return x[0] * c[0] + x[1] * c[1] + x[2] * c[2]
+
+
+def bound(x: Vec, ex: Vec, c: Vec, ec: Vec) -> float:
+    """Return the bound on |fl(x·c) − x̃·c̃| (:func:`weights`), rounded up."""
+    W1, W2 = weights(c, ec)
+    size = (abs(x[0]), abs(x[1]), abs(x[2]))
+    return (dot(size, W1) + dot(ex, W2)) * SAFETY
+
+
+def settled(value, bound):
+    """Whether the sign of the exact value is certain: |value| > bound, or bound = 0."""
+    if isinstance(value, np.ndarray):
+        return (np.abs(value) > bound) | (bound == 0)
+    return abs(value) > bound or bound == 0
+
+
+class Exact:
+    """The scene's numbers as written (fractions), and the five signs, computed exactly.
 
     Parameters
     ----------
-    u, v : float
-        Barycentric coordinates of the crossing.
-    tol_u, tol_v : float
-        Their rounding tolerances (see :func:`solution_tolerance`); u + v gets
-        ``tol_u + tol_v``.
+    P, v1, v2, v3 : numpy.ndarray
+        Float64 vectors (3,); each entry is read as ``Fraction(repr(x))``.
+    """
+
+    def __init__(self, P: np.ndarray, v1: np.ndarray, v2: np.ndarray, v3: np.ndarray) -> None:
+        P, v1, v2, v3 = ([exact(x) for x in vector] for vector in (P, v1, v2, v3))
+        self.e12, self.e13 = _sub(v2, v1), _sub(v3, v1)
+        self.b = _sub(P, v1)
+        self.n = _cross(self.e12, self.e13)
+        self.q = _cross(self.b, self.e13)
+        self.p = _cross(self.e12, self.b)
+        self.g = _dot(self.b, self.n)
+
+    @property
+    def degenerate(self) -> bool:
+        """N = 0 exactly."""
+        return not any(self.n)
+
+    def ray(self, r: np.ndarray) -> tuple[Fraction, Fraction, Fraction, Fraction]:
+        """Return the exact d, s, t, w of the ray with direction r (read as written)."""
+        r = [x if isinstance(x, Fraction) else exact(x) for x in r]
+        d, s, t = _dot(r, self.n), _dot(r, self.q), _dot(r, self.p)
+        return d, s, t, d - s - t
+
+    def solution(self, r: np.ndarray) -> tuple[float, float, float] | None:
+        """Return the exact α, u, v of the ray rounded to float64; None when parallel."""
+        d, s, t, _ = self.ray(r)
+        if d == 0:
+            return None
+        return _to_float(-self.g / d), _to_float(s / d), _to_float(t / d)
+
+
+def _to_float(x: Fraction) -> float:
+    """Return the nearest float, or ±inf when out of range."""
+    try:
+        return float(x)
+    except OverflowError:
+        return math.inf if x > 0 else -math.inf
+
+
+def _sub(a: list, b: list) -> list:
+    return [x - y for x, y in zip(a, b, strict=True)]
+
+
+def _cross(a: list, b: list) -> list:
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _dot(a: list, b: list) -> Fraction:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def sign(x: float) -> int:
+    """Return −1, 0 or 1."""
+    return (x > 0) - (x < 0)
+
+
+def verdict(sd: int, ss: int, st: int, sw: int, sg: int) -> tuple[str, str | None, bool]:
+    """Turn the signs of d, s, t, w, g into (status, boundary, behind).
+
+    Parameters
+    ----------
+    sd, ss, st, sw, sg : int
+        −1, 0 or 1: the signs of d = r·n, s, t, w = d − s − t and g = b·n (module docstring).
 
     Returns
     -------
-    inside : bool
-        Whether the point is in the triangle, boundary included.
+    status : str
+        ``"parallel"`` (d = 0), ``"inside"`` (u, v, 1 − u − v all ≥ 0) or ``"outside"``.
     boundary : str or None
-        For a point inside and on the boundary: ``"v1"``, ``"v2"``, ``"v3"`` (vertex names
-        win) or ``"e12"`` (v ≈ 0), ``"e13"`` (u ≈ 0), ``"e23"`` (u + v ≈ 1); else None.
+        For a crossing inside and on the boundary: ``"v1"``, ``"v2"``, ``"v3"`` (vertex names
+        win), else ``"e12"`` (v = 0), ``"e13"`` (u = 0), ``"e23"`` (u + v = 1).
+    behind : bool
+        α < 0: g has the sign of d. False when α = 0 (P on the plane).
     """
-    tol_w = tol_u + tol_v
-    inside = -tol_u <= u <= 1 + tol_u and -tol_v <= v <= 1 + tol_v and u + v <= 1 + tol_w
-    if not inside:
-        return False, None
-    u_zero, v_zero = abs(u) <= tol_u, abs(v) <= tol_v
-    u_one, v_one = abs(u - 1) <= tol_u, abs(v - 1) <= tol_v
-    sum_one = abs(u + v - 1) <= tol_w
-    if u_zero and v_zero:
-        return True, "v1"
-    if v_zero and (u_one or sum_one):
-        return True, "v2"
-    if u_zero and (v_one or sum_one):
-        return True, "v3"
-    if v_zero:
-        return True, "e12"
-    if u_zero:
-        return True, "e13"
-    if sum_one:
-        return True, "e23"
-    return True, None
+    if sd == 0:
+        return "parallel", None, False
+    su, sv, sr = ss * sd, st * sd, sw * sd
+    behind = sg * sd > 0
+    if su < 0 or sv < 0 or sr < 0:
+        return "outside", None, behind
+    u0, v0, r0 = su == 0, sv == 0, sr == 0
+    names = {
+        (True, True, False): "v1",
+        (False, True, True): "v2",
+        (True, False, True): "v3",
+        (False, True, False): "e12",
+        (True, False, False): "e13",
+        (False, False, True): "e23",
+    }
+    return "inside", names.get((u0, v0, r0)), behind
 
 
-def segment_tolerance(P: np.ndarray, a: np.ndarray, b: np.ndarray, t: float) -> float:
-    """Bound the rounding error of t = (P − a)·(b − a) / |b − a|², the clamp onto an edge.
+def plain_verdict(
+    alpha: float, u: float, v: float, parallel: bool, degenerate: bool
+) -> tuple[str, str | None, bool]:
+    """Apply the lecture's test to the float numbers as they are, no bound: what floats say.
 
-    ``b − a`` and ``P − a`` are each one rounding away from exact, the dot product and the
-    division add a few more, so t is off by at most a small multiple of
-    ``EPS * (|P − a| / |b − a| + |t|)``; K (:data:`ROUNDING_FACTOR`) is the multiple.
-    Dimensionless, so scale-invariant.
-
-    Parameters
-    ----------
-    P : numpy.ndarray
-        The point.
-    a, b : numpy.ndarray
-        The segment's end points (distinct).
-    t : float
-        The computed, unclamped parameter of the projection of P onto the line a b.
-
-    Returns
-    -------
-    float
-        Tolerance on t: within it of 0 or 1, the nearest point is named after the vertex.
+    ``degenerate``/``parallel`` mean the float n or det came out exactly 0. Boundaries need
+    exact float equalities (u == 0, u + v == 1 …), as a student's script would test.
     """
-    spread = np.linalg.norm(P - a) / np.linalg.norm(b - a) + abs(t)
-    return float(ROUNDING_FACTOR * EPS * spread)
+    if degenerate:
+        return "degenerate", None, False
+    if parallel:
+        return "parallel", None, False
+    behind = bool(alpha < 0)
+    total = u + v
+    if not (0 <= u <= 1 and 0 <= v <= 1 and total <= 1):
+        return "outside", None, behind
+    u0, v0, r0 = u == 0, v == 0, total == 1
+    if u0 and v0:
+        return "inside", "v1", behind
+    if v0 and (r0 or u == 1):
+        return "inside", "v2", behind
+    if u0 and (r0 or v == 1):
+        return "inside", "v3", behind
+    name = "e12" if v0 else "e13" if u0 else "e23" if r0 else None
+    return "inside", name, behind

@@ -45,7 +45,7 @@ def solve(scene_json: str) -> str:
 def _solve(scene_json: object) -> str:
     """Do the work of :func:`solve`; input and numeric errors become ``ok: false``."""
     try:
-        P, r, v1, v2, v3 = _parse(scene_json)
+        P, r, v1, v2, v3 = parse_scene(scene_json)
         answer = {
             "ok": True,
             "intersect": intersect(P, r, v1, v2, v3).to_dict(),
@@ -56,8 +56,14 @@ def _solve(scene_json: object) -> str:
         return _failure(str(error))
 
 
-def _parse(scene_json: object) -> list[object]:
-    """Read the scene's five vectors from JSON text (values are checked later)."""
+def parse_scene(scene_json: object, keys: tuple[str, ...] = SCENE_KEYS) -> list[object]:
+    """Read the scene's vectors named ``keys`` from JSON text (values are checked later).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If the text is not a JSON object or a key is missing; the message says which.
+    """
     if not isinstance(scene_json, str):
         raise TypeError(f"the scene must be a JSON string, got {type(scene_json).__name__}")
     try:
@@ -68,10 +74,10 @@ def _parse(scene_json: object) -> list[object]:
         raise ValueError("the scene is not valid JSON: it is nested too deeply") from None
     if not isinstance(scene, dict):
         raise TypeError(f"the scene must be a JSON object, got {type(scene).__name__}")
-    missing = [key for key in SCENE_KEYS if key not in scene]
+    missing = [key for key in keys if key not in scene]
     if missing:
         raise ValueError(f"missing {', '.join(missing)} in the scene")
-    return [scene[key] for key in SCENE_KEYS]
+    return [scene[key] for key in keys]
 
 
 def _failure(message: str) -> str:

@@ -54,6 +54,26 @@ test("Copy as Python: the snippet, run by CPython with numpy, prints the page's 
   expect(out).toMatch(new RegExp(`^${verdict} `, "m"));
 });
 
+test("Copy as Python: a degenerate triangle, a parallel ray and a far miss print the page's verdict", async ({
+  page,
+}) => {
+  const python = existsSync(".venv/bin/python") ? ".venv/bin/python" : "python3";
+  const scenes = [
+    { v1: [0, 0, 0], v2: [2, 0, 0], v3: [4, 0, 0], P: [0.5, 0.5, 1], r: [0, 0, -1] },
+    { v1: [0, 0, 0], v2: [2, 0, 0], v3: [0, 2, 0], P: [0.5, 0.5, 1], r: [1, 0, 0] },
+    { v1: [0, 0, 0], v2: [1, 0, 0], v3: [0, 1, 0], P: [-3, -3, 1e17], r: [0, 0, -1] },
+  ];
+  for (const scene of scenes) {
+    await openApp(page, hashOf(scene as never));
+    await settledScene(page);
+    await page.getByTestId("copy-python").click();
+    await expect(page.getByTestId("share-status")).toContainText("Python copied");
+    const out = execFileSync(python, ["-c", await clipboard(page)], { encoding: "utf8" });
+    const verdict = await page.getByTestId("verdict").getAttribute("data-value");
+    expect(out.trim().split("\n").at(-1)!.split(/[ :]/)[0]).toBe(verdict);
+  }
+});
+
 test("Save image downloads a PNG of the view with the numbers under it", async ({ page }) => {
   await openApp(page);
   await settledScene(page);

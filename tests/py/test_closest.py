@@ -13,7 +13,7 @@ from raytri.tolerance import EPS
 
 T = ([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
 AWKWARD = ([0.1, 0.2, 0.3], [1.7, 0.3, 0.1], [0.3, 1.1, 0.7])
-KEYS = {"status", "distance", "closest", "foot", "alpha", "u", "v", "region"}
+KEYS = {"status", "distance", "closest", "foot", "alpha", "u", "v", "region", "decided_by"}
 
 
 def test_face_region_is_the_foot_of_the_perpendicular():
@@ -62,15 +62,13 @@ def test_point_on_the_triangle_has_distance_zero():
 
 
 def test_awkward_point_on_a_vertex_edge_border_names_the_vertex():
-    v1, v2, v3 = map(np.array, AWKWARD)
-    e12 = v2 - v1
-    n = np.cross(e12, v3 - v1)
-    outward = np.cross(e12, n)  # in the plane, perpendicular to e12, away from v3
-    # P projects onto the line of e12 at v2 itself (t = 1 up to rounding), above the plane.
-    P = v2 + 0.3 * outward / np.linalg.norm(outward) + 0.4 * n / np.linalg.norm(n)
-    near = closest_point(P, *AWKWARD)
+    # P projects onto the line of e12 exactly at v2 (t = 1 as written), outside the triangle.
+    triangle = ([0.1, 0.2, 0.0], [1.7, 0.2, 0.0], [0.3, 1.1, 0.0])
+    near = closest_point([1.7, -0.3, 0.4], *triangle)
     assert near.region == "v2"
-    assert near.closest == tuple(v2)
+    assert near.closest == (1.7, 0.2, 0.0)
+    # A hair before v2 the clamp is inside the edge.
+    assert closest_point([1.6999999999999, -0.3, 0.4], *triangle).region == "e12"
 
 
 @pytest.mark.parametrize(

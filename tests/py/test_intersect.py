@@ -1,6 +1,7 @@
 """Hand-made cases for raytri.intersect: hits, misses, boundary, behind, parallel, degenerate."""
 
 import json
+from decimal import Decimal
 
 import numpy as np
 import pytest
@@ -12,10 +13,12 @@ from raytri import Intersection, intersect
 T = ([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
 DOWN = [0.0, 0.0, -1.0]
 
-# A tilted triangle with coordinates that are not representable in binary (0.1, 0.7 …), so
-# rays aimed at its vertices and edges are only approximately on them after rounding.
+# A tilted triangle with coordinates that are not representable in binary (0.1, 0.7 …): a ray
+# typed to aim at its vertices and edges is on them as written, only approximately in binary.
 AWKWARD = ([0.1, 0.2, 0.3], [1.7, 0.3, 0.1], [0.3, 1.1, 0.7])
 AWKWARD_P = [0.7, 0.9, 2.3]
+# From P = target + OFFSET (added in decimal), r = −OFFSET reaches the target at α = 1.
+OFFSET = (0.6, 0.7, 2.0)
 
 KEYS = {
     "status",
@@ -35,6 +38,9 @@ KEYS = {
     "behind",
     "boundary",
     "tolerance",
+    "decided_by",
+    "float_verdict",
+    "exact",
 }
 
 
@@ -43,9 +49,20 @@ def above(x, y, z=1.0):
     return intersect([x, y, z], DOWN, *T)
 
 
-def aimed(target, P=AWKWARD_P, triangle=AWKWARD):
-    """Intersect a triangle with the ray from P aimed at target (r = target − P, rounded)."""
-    return intersect(P, np.subtract(target, P), *triangle)
+def dec(x):
+    """Return the number as written."""
+    return Decimal(repr(float(x)))
+
+
+def aimed(target, triangle=AWKWARD):
+    """Intersect a triangle with the ray typed to hit target: P = target + OFFSET, r = −OFFSET."""
+    P = [float(dec(x) + dec(d)) for x, d in zip(target, OFFSET, strict=True)]
+    return intersect(P, [-d for d in OFFSET], *triangle)
+
+
+def along(a, b, t):
+    """Return the point a + t (b − a), in decimal (its floats' shortest decimals are exact)."""
+    return [float(dec(x) + dec(t) * (dec(y) - dec(x))) for x, y in zip(a, b, strict=True)]
 
 
 def test_clean_hit_solves_the_lecture_system():
@@ -69,7 +86,7 @@ def test_matrix_columns_are_minus_r_e12_e13_and_inverse_is_its_inverse():
     np.testing.assert_array_equal(matrix, np.column_stack((-np.array(r), v2 - v1, v3 - v1)))
     np.testing.assert_array_equal(hit.rhs, np.array(P) - v1)
     np.testing.assert_array_equal(hit.normal, np.cross(v2 - v1, v3 - v1))
-    assert hit.det == np.linalg.det(matrix)
+    assert hit.det == pytest.approx(np.linalg.det(matrix), rel=1e-14)
     np.testing.assert_allclose(np.array(hit.inverse) @ matrix, np.eye(3), atol=1e-14)
     np.testing.assert_allclose([hit.alpha, hit.u, hit.v], np.linalg.solve(matrix, hit.rhs))
     assert hit.cond == pytest.approx(np.linalg.cond(matrix))
@@ -116,19 +133,17 @@ def test_ray_aimed_at_awkward_vertex_is_inside_with_vertex_named(index, name):
     assert (hit.status, hit.boundary) == ("inside", name)
 
 
-def test_rounding_really_puts_u_and_v_below_zero_at_the_awkward_vertex():
-    # The point of the tolerance: the computed u and v are both a hair negative here.
-    hit = aimed(AWKWARD[0])
-    assert hit.u < 0
-    assert hit.v < 0
-    assert (hit.status, hit.boundary) == ("inside", "v1")
+def test_rounding_really_moves_u_and_v_at_the_awkward_vertices():
+    # Why exact arithmetic: in binary the computed u, v miss the vertex by a hair.
+    hits = [aimed(vertex) for vertex in AWKWARD]
+    assert any((h.u, h.v) not in ((0, 0), (1, 0), (0, 1)) for h in hits)
+    assert all(h.decided_by == "exact" for h in hits)
 
 
 @pytest.mark.parametrize(("a", "b", "name"), [(0, 1, "e12"), (0, 2, "e13"), (1, 2, "e23")])
 @pytest.mark.parametrize("t", [0.3, 0.5, 0.9])
 def test_ray_aimed_at_awkward_edge_is_inside_with_edge_named(a, b, name, t):
-    start, end = np.array(AWKWARD[a]), np.array(AWKWARD[b])
-    hit = aimed(start + t * (end - start))
+    hit = aimed(along(AWKWARD[a], AWKWARD[b], t))
     assert (hit.status, hit.boundary) == ("inside", name)
 
 
@@ -151,11 +166,12 @@ def test_crossing_behind_the_origin():
 
 
 def test_origin_on_the_triangle_is_not_behind():
-    # P is the (rounded) midpoint of edge e23: the ray starts on the triangle, α ≈ 0.
-    on_edge = (np.array(AWKWARD[1]) + np.array(AWKWARD[2])) / 2
+    # P is the midpoint of edge e23, as written: the ray starts on the triangle, α = 0.
+    on_edge = along(AWKWARD[1], AWKWARD[2], 0.5)
     for r in ([0.3, -0.1, 1.0], [-0.3, 0.1, -1.0]):
         hit = intersect(on_edge, r, *AWKWARD)
         assert abs(hit.alpha) <= hit.tolerance[0]
+        assert hit.exact["alpha"] == 0
         assert (hit.status, hit.boundary, hit.behind) == ("inside", "e23", False)
 
 
@@ -179,9 +195,12 @@ def test_parallel_ray(P, r, case):
 
 
 def test_ray_along_an_awkward_tilted_edge_is_parallel():
+    # r = v2 − v1 as written, (1.6, 0.1, −0.2); P = v1 − 2 (v2 − v1) on the edge's line.
+    assert intersect([-3.1, 0.0, 0.7], [1.6, 0.1, -0.2], *AWKWARD).status == "parallel"
+    assert intersect([5.0, 5.0, 5.0], [5.92, 0.37, -0.74], *AWKWARD).status == "parallel"
+    # The float difference v2 − v1 is (1.6, 0.09999999999999998, …): not parallel, as written.
     v1, v2, _ = map(np.array, AWKWARD)
-    assert intersect(v1 - 2 * (v2 - v1), v2 - v1, *AWKWARD).status == "parallel"
-    assert intersect([5.0, 5.0, 5.0], (v2 - v1) * 3.7, *AWKWARD).status == "parallel"
+    assert intersect([5.0, 5.0, 5.0], v2 - v1, *AWKWARD).status != "parallel"
 
 
 @pytest.mark.parametrize(
@@ -217,14 +236,13 @@ def test_nearly_parallel_is_solved_with_a_huge_inverse():
     assert abs(hit.det) == pytest.approx(1e-9)
 
 
-def test_angle_tolerance_threshold():
-    # sin(angle to the plane) ≈ 1e-11 is solved; ≈ 1e-13 counts as parallel.
-    assert intersect([0.2, 0.2, 1e-12], [1.0, 0.0, -1e-11], *T).status != "parallel"
-    assert intersect([0.2, 0.2, 1e-12], [1.0, 0.0, -1e-13], *T).status == "parallel"
-    thin = ([0, 0, 0], [1, 0, 0], [0.5, 1e-13, 0])
-    assert intersect([0.5, 0, 1], DOWN, *thin).status == "degenerate"
-    sliver = ([0, 0, 0], [1, 0, 0], [0.5, 1e-11, 0])
-    assert intersect([0.5, 0, 1], DOWN, *sliver).status != "degenerate"
+def test_only_exact_zero_is_parallel_or_degenerate():
+    # A ray at 1e-30 rad to the plane crosses it (far away); a sliver 1e-30 wide is a triangle.
+    hit = intersect([0.2, 0.2, 1e-12], [1.0, 0.0, -1e-30], *T)
+    assert (hit.status, hit.alpha) == ("outside", pytest.approx(1e18))
+    thin = ([0, 0, 0], [1, 0, 0], [0.5, 1e-30, 0])
+    assert intersect([0.5, 0, 1], DOWN, *thin).status == "inside"
+    assert intersect([0.2, 0.2, 1e-12], [1.0, 0.0, 0.0], *T).status == "parallel"
 
 
 def test_zero_direction_is_an_error():

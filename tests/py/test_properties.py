@@ -1,10 +1,9 @@
 """Property tests of raytri.intersect against exact rational arithmetic (Cramer's rule).
 
-``exact.solve`` gives the true α, u, v of the float inputs (Fraction(x) is exact), so the
+``exact.solve`` gives the true α, u, v of the numbers as written (Fraction(repr(x))), so the
 numpy answer can be judged without trusting numpy: its error must be within the reported
-tolerance and within a condition-number bound, the inside/outside verdict must agree wherever
-the exact point is clear of the boundary, and rays aimed exactly at a vertex or an edge must
-come out inside with that vertex or edge named.
+tolerance and within a condition-number bound, every verdict must equal the exact one, and rays
+aimed exactly at a vertex or an edge must come out inside with that vertex or edge named.
 """
 
 from fractions import Fraction
@@ -14,7 +13,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from exact import inside, solve
+from exact import solve, verdict
 from raytri import intersect
 from raytri.tolerance import EPS
 
@@ -59,6 +58,7 @@ def error_bounds(hit):
 @given(scenes(real) | scenes(integer) | scenes(decimal))
 def test_solution_matches_exact_cramer(scene):
     hit = solved(*scene)
+    assume(hit.tolerance is not None and hit.inverse is not None)
     exact = solve(*scene)
     assert exact is not None  # a solved system is not singular
     got = (hit.alpha, hit.u, hit.v)
@@ -72,33 +72,15 @@ def test_solution_matches_exact_cramer(scene):
 
 @settings(max_examples=400)
 @given(scenes(real) | scenes(integer) | scenes(decimal))
-def test_verdict_matches_exact_away_from_the_boundary(scene):
-    hit = solved(*scene)
-    _, u, v = solve(*scene)
-    _, tol_u, tol_v = (Fraction(t) for t in hit.tolerance)
-    if inside(u, v):
-        # Never a false miss: an exact hit, even on the boundary, is reported inside.
-        assert hit.status == "inside"
-    clearly_out = (
-        u < -2 * tol_u
-        or v < -2 * tol_v
-        or u > 1 + 2 * tol_u
-        or v > 1 + 2 * tol_v
-        or u + v > 1 + 2 * (tol_u + tol_v)
-    )
-    if clearly_out:
-        assert hit.status == "outside"
-        assert hit.boundary is None
-    if hit.status == "inside" and hit.boundary is None:
-        # Named no boundary: then the exact point is strictly inside.
-        assert u > 0
-        assert v > 0
-        assert u + v < 1
+def test_verdict_equals_exact_arithmetic(scene):
+    hit = intersect(*scene)
+    assert (hit.status, hit.boundary, hit.behind) == verdict(*scene)
+    if hit.decided_by == "float":
+        assert hit.float_verdict is None
 
 
 VERTICES = ("v1", "v2", "v3")
 EDGES = {"e12": (0, 1), "e13": (0, 2), "e23": (1, 2)}
-NEAR = {"e12": {"v1", "v2"}, "e13": {"v1", "v3"}, "e23": {"v2", "v3"}}
 
 
 @settings(max_examples=300)
@@ -118,37 +100,24 @@ def test_exact_vertex_and_edge_hits_are_inside_and_named(P, triangle, target, t)
     r = point - P
     assume(r.any())
     hit = solved(P, r, *triangle)
-    assert hit.status == "inside"
-    if target in VERTICES or max(hit.tolerance) < 0.1:
-        assert hit.boundary == target
-    else:  # so ill-conditioned that a quarter step is within rounding of a vertex
-        assert hit.boundary in {target} | NEAR[target]
-
-
-@settings(max_examples=300)
-@given(scene=scenes(decimal), target=st.sampled_from(VERTICES))
-def test_rays_aimed_at_decimal_vertices_are_inside_and_named(scene, target):
-    # r = vertex − P is rounded, so the exact ray misses the vertex by a hair, and the
-    # computed u or v is often a hair below 0: still inside, with the vertex named.
-    P, _, *triangle = scene
-    r = triangle[VERTICES.index(target)] - P
-    assume(r.any())
-    hit = solved(P, r, *triangle)
     assert (hit.status, hit.boundary) == ("inside", target)
 
 
-@settings(max_examples=200)
-@given(scene=scenes(decimal), edge=st.sampled_from(list(EDGES)), t=st.sampled_from([0.3, 0.7]))
-def test_rays_aimed_at_decimal_edges_are_inside_and_named(scene, edge, t):
+@settings(max_examples=300)
+@given(scene=scenes(decimal), target=st.sampled_from([*VERTICES, *EDGES]))
+def test_rays_aimed_by_a_rounded_difference_get_the_exact_verdict(scene, target):
+    # r = target − P is rounded, so the ray as written misses the target by a hair (or not):
+    # whatever it does, the verdict is what exact arithmetic says.
     P, _, *triangle = scene
-    a, b = (triangle[i] for i in EDGES[edge])
-    r = (a + t * (b - a)) - P
+    if target in VERTICES:
+        point = triangle[VERTICES.index(target)]
+    else:
+        a, b = (triangle[i] for i in EDGES[target])
+        point = a + 0.3 * (b - a)
+    r = point - P
     assume(r.any())
-    hit = solved(P, r, *triangle)
-    assert hit.status == "inside"
-    assert hit.boundary in {edge} | NEAR[edge]
-    if max(hit.tolerance) < 0.01:
-        assert hit.boundary == edge
+    hit = intersect(P, r, *triangle)
+    assert (hit.status, hit.boundary, hit.behind) == verdict(P, r, *triangle)
 
 
 @settings(max_examples=200)
@@ -168,6 +137,7 @@ def test_scaling_by_a_power_of_two_changes_nothing_dimensionless(scene, power):
 @given(scenes(real) | scenes(decimal))
 def test_both_ways_of_computing_the_crossing_agree(scene):
     hit = solved(*scene)
+    assume(hit.tolerance is not None)
     P, r, v1, v2, v3 = scene
     # Both points carry the solution's error, which the tolerances bound: each coordinate
     # may be off by tol_α |r| on one side and tol_u |e12| + tol_v |e13| on the other.

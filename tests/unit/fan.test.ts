@@ -1,3 +1,5 @@
+import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { coneSpread, decodeFan, fanRays } from "../../web/src/state/fan";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
@@ -60,4 +62,35 @@ describe("decodeFan", () => {
   it("refuses a buffer of the wrong size", () => {
     expect(() => decodeFan(new ArrayBuffer(10), 1, DEFAULT_SCENE, 0)).toThrow(/38/);
   });
+});
+
+describe("the fan's byte layout", () => {
+  // decodeFan's offsets are a copy of raytri.fan.layout (Python is the source of truth): proven
+  // equal here, for a few N, item by item (byte offset, count and item size).
+  const PYTHON = existsSync(".venv/bin/python") ? ".venv/bin/python" : "python3";
+  const script =
+    "import json, sys\nsys.path.insert(0, 'py')\nfrom raytri.fan import DTYPES, layout\n" +
+    "print(json.dumps({n: {k: [o, c, int(DTYPES[k][-1])] for k, (o, c) in layout(n).items()} " +
+    "for n in (1, 2, 7, 1000)}))";
+  it("equals raytri.fan.layout", () => {
+    const python = JSON.parse(execFileSync(PYTHON, ["-c", script], { encoding: "utf8" })) as Record<
+      string,
+      Record<string, [number, number, number]>
+    >;
+    for (const [n, parts] of Object.entries(python)) {
+      const count = Number(n);
+      const total = Math.max(...Object.values(parts).map(([o, c, size]) => o + c * size));
+      const fan = decodeFan(new ArrayBuffer(total), count, DEFAULT_SCENE, 0);
+      const arrays = { alpha: fan.alpha, u: fan.u, v: fan.v, point: fan.point, code: fan.code, behind: fan.behind };
+      expect(Object.keys(arrays).sort()).toEqual(Object.keys(parts).sort());
+      for (const [name, [offset, items, size]] of Object.entries(parts)) {
+        const array = arrays[name as keyof typeof arrays];
+        expect([array.byteOffset, array.length, array.BYTES_PER_ELEMENT], `${name}, N = ${n}`).toEqual([
+          offset,
+          items,
+          size,
+        ]);
+      }
+    }
+  }, 60_000);
 });

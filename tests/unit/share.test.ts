@@ -1,6 +1,8 @@
-import { describe, expect, it } from "vitest";
+import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
+import { beforeAll, describe, expect, it } from "vitest";
 import { pythonSnippet } from "../../web/src/share/python";
-import { DEFAULT_SCENE } from "../../web/src/state/scene";
+import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
 import { nextThemeChoice, resolveTheme } from "../../web/src/theme/resolve";
 
 describe("Copy as Python", () => {
@@ -19,6 +21,45 @@ describe("Copy as Python", () => {
   it("writes -0 as 0.0", () => {
     expect(pythonSnippet({ ...DEFAULT_SCENE, P: [-0, 0, 1] })).toContain("P = np.array([0.0, 0.0, 1.0])");
   });
+
+  // Run under CPython with numpy: the snippet's first word is raytri's exact status, for the far
+  // scenes where a rounding tolerance used to misjudge, and it explains (not raises) when A is
+  // singular.
+  const PYTHON = existsSync(".venv/bin/python") ? ".venv/bin/python" : "python3";
+  const unit = { v1: [0, 0, 0], v2: [1, 0, 0], v3: [0, 1, 0] } as const;
+  const far = { v1: [1e15, 1e15, 0], v2: [1e15 + 1, 1e15, 0], v3: [1e15, 1e15 + 1, 0] } as const;
+  const gallery = { v1: [0, 0, 0], v2: [2, 0, 0], v3: [0, 2, 0] } as const;
+  const down = [0, 0, -1] as const;
+  const scenes: Record<string, Scene> = {
+    "a clear miss from 1e17 away": { ...unit, P: [-3, -3, 1e17], r: down },
+    "u = 1000 from 1e20 away": { ...unit, P: [1000, 0.25, 1e20], r: down },
+    "u = 1.01 from 1e14 away": { ...unit, P: [1.01, 0, 1e14], r: down },
+    "mixed scales": { v1: [0, 0, 0], v2: [1e20, 0, 0], v3: [0, 1e-20, 0], P: [1e19, -1e-21, 1], r: down },
+    "far from the origin, a hit": { ...far, P: [1e15 + 0.25, 1e15 + 0.25, 1], r: down },
+    "far from the origin, a miss": { ...far, P: [1e15 - 2, 1e15 + 0.5, 10], r: down },
+    degenerate: { v1: [0, 0, 0], v2: [2, 0, 0], v3: [4, 0, 0], P: [0.5, 0.5, 1], r: down },
+    parallel: { ...gallery, P: [0.5, 0.5, 1], r: [1, 0, 0] },
+    "in the plane": { ...gallery, P: [-1, 0.5, 0], r: [1, 0, 0] },
+  };
+  let statuses: Record<string, string> = {};
+  beforeAll(() => {
+    const script =
+      "import json, sys\nsys.path.insert(0, 'py')\nfrom raytri import intersect\n" +
+      "scenes = json.loads(sys.argv[1])\nprint(json.dumps({k: intersect(s['P'], s['r'], s['v1'], " +
+      "s['v2'], s['v3']).status for k, s in scenes.items()}))";
+    const out = execFileSync(PYTHON, ["-c", script, JSON.stringify(scenes)], { encoding: "utf8" });
+    statuses = JSON.parse(out) as Record<string, string>;
+  }, 60_000);
+
+  it.each(Object.keys(scenes))(
+    "prints raytri's verdict: %s",
+    (name) => {
+      const out = execFileSync(PYTHON, ["-c", pythonSnippet(scenes[name]!)], { encoding: "utf8" });
+      const last = out.trim().split("\n").at(-1)!;
+      expect(last.split(/[ :]/)[0]).toBe(statuses[name]);
+    },
+    60_000,
+  );
 });
 
 describe("themes", () => {

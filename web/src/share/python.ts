@@ -1,6 +1,7 @@
 // "Copy as Python": a short numpy-only script that rebuilds the lecture's system for the current
 // scene and prints α, u, v and the inside test, so a student gets the same numbers in a notebook.
-// Pure (a string from a Scene), so it is unit-tested; the page test runs it under CPython.
+// Pure (a string from a Scene), so it is unit-tested, and run under CPython there and in the
+// page test. A degenerate triangle (n = 0) or a parallel ray (r · n = 0) is said, not inverted.
 import { exactNumber } from "../state/format";
 import { HANDLE_NAMES, type Scene } from "../state/scene";
 
@@ -25,8 +26,10 @@ export function pythonSnippet(scene: Scene): string {
     "# [−r e12 e13] [α u v]ᵀ = P − v1",
     "A = np.column_stack((-r, e12, e13))",
     "b = P - v1",
-    "if abs(np.linalg.det(A)) < 1e-12 * np.linalg.norm(r) * np.linalg.norm(n):",
-    '    print("No single crossing: the ray is parallel to the plane, or the triangle is degenerate.")',
+    "if not n.any():",
+    '    print("degenerate: n = e12 × e13 = 0, the vertices are on one line: no plane, no (u, v).")',
+    "elif r @ n == 0:",
+    '    print("parallel: r · n = 0, so det A = 0: A has no inverse, no single crossing.")',
     "else:",
     "    alpha, u, v = np.linalg.inv(A) @ b",
     "    inside = 0 <= u <= 1 and 0 <= v <= 1 and u + v <= 1",
