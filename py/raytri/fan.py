@@ -7,7 +7,7 @@ typed arrays without a per-number conversion.
 
 import numpy as np
 
-from .many import intersect_many
+from . import many
 from .web import parse_scene
 
 #: The item type of each array of :func:`fan_bytes`'s answer (little-endian).
@@ -40,7 +40,7 @@ def layout(n_rays: int) -> dict[str, tuple[int, int]]:
 
 
 def fan_bytes(scene_json: str, directions: object) -> bytes:
-    """Solve every ray P + αR_i with :func:`raytri.many.intersect_many`; pack the arrays.
+    """Solve every ray P + αR_i as :func:`raytri.many.intersect_many` does; pack the arrays.
 
     Parameters
     ----------
@@ -69,24 +69,25 @@ def fan_bytes(scene_json: str, directions: object) -> bytes:
     if len(directions) % 24:
         raise ValueError("the directions must be whole float64 triples")
     R = np.frombuffer(directions, dtype="<f8").reshape(-1, 3)
-    many = intersect_many(P, R, v1, v2, v3)
+    P, R, columns, extent, vertices = many.checked(P, R, v1, v2, v3)
+    if P.ndim != 1:
+        raise ValueError("P must have 3 finite numbers")
     n = len(R)
     out = np.empty(38 * n, dtype=np.uint8)
-    arrays = {
-        "alpha": many.alpha,
-        "u": many.u,
-        "v": many.v,
-        "point": many.point,
-        "code": many.code,
-        "behind": many.behind,
-    }
-    for name, (offset, count) in layout(n).items():
-        dtype = DTYPES[name]
-        part = out[offset : offset + count * np.dtype(dtype).itemsize].view(dtype)
-        if name == "point":  # x y z per ray, from (3, N) columns: three 1-D strided copies
-            xyz = part.reshape(n, 3)
-            for axis, column in enumerate(arrays[name].T):
-                xyz[:, axis] = column
-        else:
-            part[:] = arrays[name]
+    with np.errstate(all="ignore"):
+        rays = many.solve(P, R, columns, extent, vertices)
+        parts = {
+            name: out[offset : offset + count * np.dtype(DTYPES[name]).itemsize].view(DTYPES[name])
+            for name, (offset, count) in layout(n).items()
+        }
+        parts["alpha"][:] = rays.alpha
+        parts["u"][:] = rays.u
+        parts["v"][:] = rays.v
+        # The crossing P + αR, x y z per ray, written straight into the float32 slots.
+        xyz, work = parts["point"].reshape(n, 3), np.empty(n)
+        for axis in range(3):
+            np.multiply(columns[axis], rays.alpha, out=work)
+            np.add(work, P[axis], out=xyz[:, axis], casting="same_kind")
+        parts["code"][:] = rays.code
+        parts["behind"][:] = rays.behind.view(np.uint8)
     return out.tobytes()

@@ -25,13 +25,6 @@ from .validate import MAX_LENGTH, MIN_LENGTH, as_vector, check_length
 #: Codes of :attr:`Many.code`: which of the lecture's tests a ray's crossing failed first.
 INSIDE, U_NEGATIVE, V_NEGATIVE, SUM_ABOVE_ONE, PARALLEL, DEGENERATE = range(6)
 
-# The code for each combination of u < 0 (1), v < 0 (2), 1 − u − v < 0 (4), d = 0 (8).
-_CODE_OF_SIGNS = np.array(
-    [INSIDE, U_NEGATIVE, V_NEGATIVE, U_NEGATIVE, SUM_ABOVE_ONE, U_NEGATIVE, V_NEGATIVE, U_NEGATIVE]
-    + [PARALLEL] * 8,
-    dtype=np.uint8,
-)
-
 # Up to this many rays each gets its own bound at once (no shared first pass).
 _PRECISE_BELOW = 16
 
@@ -108,31 +101,55 @@ def intersect_many(P: object, R: object, v1: object, v2: object, v3: object) -> 
     >>> hits.inside.tolist(), hits.code.tolist()
     ([True, False], [0, 3])
     """
-    R, columns, extent = _rows("R", R)
-    P = _origins(P, len(R))
-    v1, v2, v3 = as_vector("v1", v1), as_vector("v2", v2), as_vector("v3", v3)
+    P, R, columns, extent, vertices = checked(P, R, v1, v2, v3)
     with np.errstate(all="ignore"):
         if P.ndim == 2:  # one origin per ray: one scene each (slower, rarely used)
-            parts = [intersect_many(P[i], R[i : i + 1], v1, v2, v3) for i in range(len(R))]
+            parts = [intersect_many(P[i], R[i : i + 1], *vertices) for i in range(len(R))]
             return Many(
                 *(np.concatenate([getattr(m, f) for m in parts]) for f in Many.__dataclass_fields__)
             )
-        rays = Scene(P, v1, v2, v3).rays(R, extent=extent, columns=columns)
-        alpha, u, v = rays.alpha, rays.u, rays.v
-        none = rays.code >= PARALLEL
-        if none.any():
-            alpha, u, v = (np.where(none, np.nan, x) for x in (alpha, u, v))
-        point = (columns * alpha + P[:, None]).T  # (3, N) in memory: numpy is fast along N
+        rays = solve(P, R, columns, extent, vertices)
+        point = (columns * rays.alpha + P[:, None]).T  # (3, N) in memory: numpy is fast along N
         return Many(
-            alpha,
-            u,
-            v,
+            rays.alpha,
+            rays.u,
+            rays.v,
             rays.code == INSIDE,
             rays.behind,
             rays.code,
             point,
             ~rays.by_float,
         )
+
+
+def checked(P: object, R: object, v1: object, v2: object, v3: object) -> tuple:
+    """Check the arguments of :func:`intersect_many`; return them as float64 arrays.
+
+    Returns ``(P, R, columns, extent, (v1, v2, v3))``: R also as (3, N) columns, and the
+    largest and smallest |entry| of R (see :func:`_rows`).
+    """
+    R, columns, extent = _rows("R", R)
+    P = _origins(P, len(R))
+    return (
+        P,
+        R,
+        columns,
+        extent,
+        tuple(as_vector(n, v) for n, v in zip(("v1", "v2", "v3"), (v1, v2, v3), strict=True)),
+    )
+
+
+def solve(
+    P: np.ndarray, R: np.ndarray, columns: np.ndarray, extent: tuple, vertices: tuple
+) -> "Rays":
+    """Solve checked rays from one origin (:func:`checked`); NaN α, u, v without a solution."""
+    rays = Scene(P, *vertices).rays(R, extent=extent, columns=columns)
+    none = rays.code >= PARALLEL
+    if none.any():
+        rays.alpha, rays.u, rays.v = (
+            np.where(none, np.nan, x) for x in (rays.alpha, rays.u, rays.v)
+        )
+    return rays
 
 
 class Scene:
@@ -240,7 +257,7 @@ class Scene:
         """
         n_rays = len(R)
         if columns is None:
-            columns = np.ascontiguousarray(R.T)
+            columns = np.array(R.T, order="C")
         if extent is None:
             size = np.abs(R)
             extent = float(size.max()), float(size.min())
@@ -250,21 +267,27 @@ class Scene:
         # Scaling the shared vectors by 2^kr instead of every ray gives the same bits.
         vectors = [(c[0] * scale, c[1] * scale, c[2] * scale) for c in self.vectors]
         bounds = None
+        x, y, z = columns
+        # In-place products: fewer arrays to allocate (what costs most in Pyodide). Each is
+        # x c0 + y c1 + z c2 in this fixed order, so every numpy build gives the same bits.
+        work = np.empty(n_rays)
+        values = []
+        for c in vectors:
+            value = x * c[0]
+            value += np.multiply(y, c[1], out=work)
+            value += np.multiply(z, c[2], out=work)
+            values.append(value)
+        d, s, t, w = values
         if error is None and n_rays > _PRECISE_BELOW:
-            # One matrix product for the four dot products of every ray (BLAS where numpy
-            # has it: summed in another order, with FMA or not, which the bounds allow).
-            d, s, t, w = values = np.array(vectors) @ columns
             # One bound for all rays from the longest: looser, so a ray it leaves unsettled
             # gets its own bound below; the rays settled in the end are the same.
-            crude = [
-                largest * scale * (sum(W1) + tol.UNIT * sum(W2)) * tol.SAFETY**2
-                for W1, W2 in self.weights
-            ]
-            known = np.logical_and.reduce(np.abs(values) > np.array(crude)[:, None], axis=0)
-            check = np.flatnonzero(~known)
+            known = None
+            for value, (W1, W2) in zip(values, self.weights, strict=True):
+                crude = largest * scale * (sum(W1) + tol.UNIT * sum(W2)) * tol.SAFETY**2
+                here = np.abs(value, out=work) > crude
+                known = here if known is None else np.logical_and(known, here, out=known)
+            check = np.flatnonzero(~known) if not known.all() else ()
         else:
-            x, y, z = columns
-            d, s, t, w = values = [x * c[0] + y * c[1] + z * c[2] for c in vectors]
             known = np.zeros(n_rays, dtype=bool)
             check = np.arange(n_rays)
         if len(check):
@@ -279,15 +302,23 @@ class Scene:
             size = np.abs(columns) * scale
             tiny = (size < tol.TINY) & (size > 0)
             by_float = known & ~(tiny[0] | tiny[1] | tiny[2])
-        parallel = d == 0
         inverse = 1 / d
         us, vs = s * inverse, t * inverse
-        alphas = -self.g * inverse
-        index = (us < 0).view(np.uint8) + 2 * (vs < 0).view(np.uint8)
-        index += 4 * (w * inverse < 0).view(np.uint8) + 8 * parallel.view(np.uint8)
-        code = _CODE_OF_SIGNS.take(index)
+        alphas = inverse * -self.g
+        # The first failed test, in the lecture's order.
+        code = np.where(
+            us < 0,
+            np.uint8(U_NEGATIVE),
+            np.where(
+                vs < 0,
+                np.uint8(V_NEGATIVE),
+                (np.multiply(w, inverse, out=work) < 0).view(np.uint8) * np.uint8(SUM_ABOVE_ONE),
+            ),
+        )
         behind = alphas < 0
+        parallel = d == 0
         if parallel.any():
+            code[parallel] = PARALLEL
             behind &= ~parallel
             us, vs, alphas = (np.where(parallel, np.nan, a) for a in (us, vs, alphas))
         alpha = _times_power_of_two(alphas, kr - self.kb)
@@ -384,25 +415,29 @@ def _rows(name: str, value: object) -> tuple[np.ndarray, np.ndarray, tuple[float
         raise ValueError(
             f"{name} must be an (N, 3) array of finite numbers, got shape {rows.shape}"
         )
-    columns = np.ascontiguousarray(rows.T)
+    columns = np.empty((3, len(rows)))
+    for axis in range(3):  # three 1-D copies: faster than one transposing copy
+        columns[axis] = rows[:, axis]
     if not len(rows):
         return rows, columns, (0.0, 0.0)
     size = np.abs(columns)
-    largest = np.maximum(np.maximum(size[0], size[1]), size[2])
-    if not np.isfinite(largest.max()):
+    largest, smallest = float(size.max()), float(size.min())
+    if not np.isfinite(largest):
         raise ValueError(f"{name} must be an (N, 3) array of finite numbers")
-    if not largest.min() > 0:
-        raise ValueError(f"{name} must not contain a zero direction")
-    # The length is between the largest entry and √3 times it: only unclear rows are measured.
-    if largest.min() < MIN_LENGTH or 2 * largest.max() > MAX_LENGTH:
-        for row in rows[(largest < MIN_LENGTH) | (2 * largest > MAX_LENGTH)]:
+    # The length is between the largest entry and √3 times it: rows are measured one by one
+    # only when some entry is below MIN_LENGTH (a zero, say) or near MAX_LENGTH.
+    if smallest < MIN_LENGTH or 2 * largest > MAX_LENGTH:
+        row_max = np.maximum(np.maximum(size[0], size[1]), size[2])
+        if not row_max.min() > 0:
+            raise ValueError(f"{name} must not contain a zero direction")
+        for row in rows[(row_max < MIN_LENGTH) | (2 * row_max > MAX_LENGTH)]:
             try:
                 check_length(name, row)
             except ValueError:
                 raise ValueError(
                     f"{name} has a direction too short or too long to solve in double precision"
                 ) from None
-    return rows, columns, (float(largest.max()), float(size.min()))
+    return rows, columns, (largest, smallest)
 
 
 def _origins(P: object, n_rays: int) -> np.ndarray:
