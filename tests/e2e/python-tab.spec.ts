@@ -50,6 +50,7 @@ test("an edited solver changes the answer; Reset restores the shipped one", asyn
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "outside");
   await settledScene(page);
   await page.getByTestId("python-reset").click();
+  await page.getByTestId("python-reset-confirm").click(); // edits are discarded only when confirmed
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped");
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "inside");
   await expect(page.locator(".cm-content")).not.toContainText("_shipped");
@@ -76,6 +77,7 @@ test("a broken solver shows its traceback and the page keeps the last good solve
 
   // A runtime error, too (after Reset, so only this edit is wrong).
   await page.getByTestId("python-reset").click();
+  await page.getByTestId("python-reset-confirm").click(); // edits are discarded only when confirmed
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped");
   await appendToFile(page, "closest.py", "\n\ndef closest_point(*args):\n    return 1 / 0\n");
   await page.getByTestId("python-run").click();

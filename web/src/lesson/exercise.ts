@@ -10,6 +10,7 @@ import type { ViewHandle } from "../view";
 import { STEPS } from "./steps";
 import { expectedGuess, explainingStep, pickScene, type Guess } from "./exercise-pick";
 import { goToStep } from "./walkthrough";
+import { readJson, writeItem } from "../offline/storage";
 
 const GUESSES: { guess: Guess; label: string }[] = [
   { guess: "hit", label: "Hits the triangle" },
@@ -21,6 +22,17 @@ const SAY: Record<Guess, string> = {
   miss: "the ray misses the triangle",
   none: "there is no single crossing (parallel ray or degenerate triangle)",
 };
+/** The session's score survives a reload (sessionStorage: this tab only). */
+const SCORE_KEY = "raytri:exercise-score";
+
+/** A stored score, if it is one: whole numbers, 0 ≤ right ≤ asked. */
+export function parseScore(value: unknown): { right: number; asked: number } | null {
+  if (typeof value !== "object" || value === null) return null;
+  const { right, asked } = value as Record<string, unknown>;
+  const count = (n: unknown): n is number => Number.isSafeInteger(n) && (n as number) >= 0;
+  return count(right) && count(asked) && right <= asked ? { right, asked } : null;
+}
+
 /** An estimate of u or v counts when it is this close. */
 const UV_TOLERANCE = 0.15;
 
@@ -32,7 +44,7 @@ export interface Exercise {
 }
 
 export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle): Exercise {
-  const score = { right: 0, asked: 0 };
+  const score = parseScore(readJson("session", SCORE_KEY)) ?? { right: 0, asked: 0 };
   const active = signal(false);
   const newScene = h("button", { type: "button", class: "ex-new", "data-testid": "exercise-new" }, "New scene");
   const harder = h("input", { type: "checkbox", "data-testid": "exercise-harder" });
@@ -97,6 +109,7 @@ export function mountExercise(store: Store, root: HTMLElement, view: ViewHandle)
     score.asked++;
     if (right) score.right++;
     showScore();
+    writeItem("session", SCORE_KEY, JSON.stringify(score));
     const lines = [`${right ? "Right" : "Not quite"}: Python says ${SAY[expected]}.`];
     if (x.alpha !== null && x.u !== null && x.v !== null) {
       lines.push(`α = ${formatNumber(x.alpha)}, u = ${formatNumber(x.u)}, v = ${formatNumber(x.v)}.`);

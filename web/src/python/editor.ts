@@ -15,8 +15,19 @@ export interface CodeEditor {
   edited(original: Record<string, string>): boolean;
 }
 
-export function createEditor(parent: HTMLElement, files: Record<string, string>, first: string): CodeEditor {
-  const extensions = [basicSetup, python(), EditorView.lineWrapping];
+/**
+ * @param onChange called with the file's whole text after every edit (the tab saves it at once)
+ */
+export function createEditor(
+  parent: HTMLElement,
+  files: Record<string, string>,
+  first: string,
+  onChange: (name: string, text: string) => void = () => {},
+): CodeEditor {
+  const changes = EditorView.updateListener.of((update) => {
+    if (update.docChanged) onChange(current, update.state.doc.toString());
+  });
+  const extensions = [basicSetup, python(), EditorView.lineWrapping, changes];
   let states = new Map<string, EditorState>();
   const load = (all: Record<string, string>) => {
     states = new Map(Object.entries(all).map(([name, doc]) => [name, EditorState.create({ doc, extensions })]));

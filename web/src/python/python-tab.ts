@@ -2,13 +2,16 @@
 // build ships, fetched from the same URLs as the worker), in a real editor. Run tries the edited
 // files in the worker; an error shows Python's traceback and the last good solver (and result)
 // stays; a solver that never returns is stopped by the client's watchdog; Reset restores the
-// shipped files.
+// shipped files, after asking, and keeps the discarded edits for one undo. Edits are saved in the
+// browser as they are typed (saved.ts) and come back when the tab opens again.
 import { effect } from "@preact/signals-core";
 import { h, setText } from "../panels/dom";
 import type { SolverClient } from "../solver/client";
 import { SOLVER_SOURCES } from "../solver/sources";
 import type { Store } from "../state/store";
 import type { CodeEditor } from "./editor";
+import { forgetEdits, forgetUndo, loadEdits, loadUndo, saveEdit, saveUndo } from "./saved";
+import { importWithRetry } from "../offline/chunks";
 
 /** The files in reading order: the lecture's solve first, then what it uses. */
 const ORDER = ["intersect.py", "closest.py", "web.py", "tolerance.py", "validate.py", "convert.py", "__init__.py"];
@@ -45,6 +48,8 @@ export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLEle
     role: "status",
   });
   const traceback = h("pre", { class: "py-traceback", "data-testid": "python-traceback", hidden: true });
+  // Reset's question and its undo, inline (no modal dialog).
+  const ask = h("div", { class: "py-ask", "data-testid": "python-ask", role: "alert", hidden: true });
   root.replaceChildren(
     h(
       "p",
@@ -54,6 +59,7 @@ export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLEle
     files,
     editorBox,
     h("div", { class: "py-actions" }, run, reset, status),
+    ask,
     traceback,
   );
 
@@ -71,13 +77,35 @@ export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLEle
     traceback.textContent = text ?? "";
   };
 
+  const askWith = (text: string, ...buttons: HTMLButtonElement[]) => {
+    ask.replaceChildren(h("span", {}, text), ...buttons);
+    ask.hidden = false;
+  };
+  const closeAsk = () => {
+    ask.hidden = true;
+    ask.replaceChildren();
+  };
+  const button = (testid: string, label: string, onClick: () => void) => {
+    const b = h("button", { type: "button", "data-testid": testid }, label);
+    b.addEventListener("click", onClick);
+    return b;
+  };
+  const fileList = (names: string[]) => names.join(", ");
+
   async function start(): Promise<void> {
     say("loading", "Loading the solver's files…");
     try {
-      const [texts, { createEditor }] = await Promise.all([fetchShipped(), import("./editor")]);
+      // A tab opened before a new deployment asks for an editor chunk the host no longer has.
+      const editorChunk = importWithRetry(() => import("./editor")).catch((err: unknown) => {
+        throw Object.assign(new Error(String(err instanceof Error ? err.message : err)), { chunk: true });
+      });
+      const [texts, { createEditor }] = await Promise.all([fetchShipped(), editorChunk]);
       shipped = texts;
       const names = Object.keys(texts);
-      editor = createEditor(editorBox, texts, names[0]!);
+      const restored = loadEdits(texts);
+      editor = createEditor(editorBox, { ...texts, ...restored }, names[0]!, (name, text) =>
+        saveEdit(name, text, shipped[name]),
+      );
       for (const name of names) {
         const tab = h("button", { type: "button", role: "tab", "data-file": name }, name);
         tab.addEventListener("click", () => {
@@ -88,9 +116,27 @@ export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLEle
         files.append(tab);
       }
       run.disabled = reset.disabled = false;
-      say("shipped", "Running the shipped solver.");
+      if (loadUndo(shipped))
+        askWith(
+          "Edits you discarded with Reset are kept for one undo.",
+          undoButton(),
+          button("python-undo-close", "Dismiss", () => (forgetUndo(), closeAsk())),
+        );
+      const back = Object.keys(restored);
+      say(
+        "shipped",
+        back.length > 0
+          ? `Running the shipped solver. Your saved edits to ${fileList(back)} are back in the editor: press Run to try them.`
+          : "Running the shipped solver.",
+      );
     } catch (err) {
-      say("error", `The solver's files could not be loaded: ${err instanceof Error ? err.message : String(err)}`);
+      const message = err instanceof Error ? err.message : String(err);
+      say("error", `The solver's files could not be loaded: ${message}`);
+      if ((err as { chunk?: boolean }).chunk)
+        askWith(
+          "The lab was updated since this page loaded. Reload to get the new version; your saved edits are kept.",
+          button("python-reload", "Reload", () => location.reload()),
+        );
     }
   }
 
@@ -121,10 +167,46 @@ export function mountPythonTab(store: Store, solver: SolverClient, root: HTMLEle
     const texts = editor.files();
     void apply(texts, editor.edited(shipped));
   });
-  reset.addEventListener("click", () => {
+  const discard = () => {
     if (!editor) return;
     editor.reset(shipped);
     void apply(shipped, false);
+  };
+  const editedFiles = (): Record<string, string> => {
+    const texts = editor?.files() ?? {};
+    return Object.fromEntries(Object.entries(texts).filter(([name, text]) => text !== shipped[name]));
+  };
+  const undoButton = () =>
+    button("python-undo", "Undo", () => {
+      const edits = loadUndo(shipped) ?? {};
+      if (!editor) return;
+      editor.reset({ ...shipped, ...edits });
+      for (const [name, text] of Object.entries(edits)) saveEdit(name, text, shipped[name]);
+      forgetUndo();
+      closeAsk();
+      say(running, `Your edits to ${fileList(Object.keys(edits))} are back: press Run to try them.`);
+    });
+  reset.addEventListener("click", () => {
+    if (!editor) return;
+    const edits = editedFiles();
+    if (Object.keys(edits).length === 0) {
+      closeAsk();
+      return discard();
+    }
+    askWith(
+      `Discard your edits to ${fileList(Object.keys(edits))} and go back to the shipped solver?`,
+      button("python-reset-confirm", "Discard edits", () => {
+        saveUndo(edits);
+        forgetEdits(shipped);
+        discard();
+        askWith(
+          "Your edits were discarded.",
+          undoButton(),
+          button("python-undo-close", "Dismiss", () => (forgetUndo(), closeAsk())),
+        );
+      }),
+      button("python-reset-cancel", "Keep them", closeAsk),
+    );
   });
 
   // A restart for any other reason (a later hang) also brings back the shipped solver.
