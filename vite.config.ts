@@ -1,8 +1,17 @@
 import { defineConfig } from "vitest/config";
 import { fileURLToPath } from "node:url";
 import { VitePWA } from "vite-plugin-pwa";
+import type { Plugin } from "vite";
 
 const root = fileURLToPath(new URL(".", import.meta.url));
+// A build's version marker (scripts/build-version.mjs sets it to make two distinct builds for the
+// update tests): a <meta name="raytri-build"> in index.html and a banner in every chunk, so every
+// hashed file name changes too. Unset: no marker, the build is byte-for-byte reproducible.
+const BUILD_ID = process.env.RAYTRI_BUILD ?? "";
+const buildMarker: Plugin = {
+  name: "raytri-build-marker",
+  transformIndexHtml: () => (BUILD_ID ? [{ tag: "meta", attrs: { name: "raytri-build", content: BUILD_ID } }] : []),
+};
 
 export default defineConfig({
   root: "web",
@@ -16,9 +25,11 @@ export default defineConfig({
     // Never inline the solver's .py files as data: URLs (the worker fetches them as files), nor
     // fonts: a data: font breaks a strict CSP (font-src 'self', see tests/e2e/csp.spec.ts).
     assetsInlineLimit: (file) => (/\.(py|woff2?|ttf)$/.test(file) ? false : undefined),
+    rolldownOptions: BUILD_ID ? { output: { postBanner: `/* raytri-lab build ${BUILD_ID} */` } } : {},
   },
   worker: { format: "es" },
   plugins: [
+    buildMarker,
     // Offline after one visit: Workbox precaches the whole build, the Pyodide runtime and the
     // numpy wheel included. A new build has new revisions, so its service worker replaces the
     // old cache; "prompt" waits for the page's "Reload" (web/src/offline) instead of reloading.
@@ -47,6 +58,8 @@ export default defineConfig({
         // pyodide.asm.wasm is about 10 MB; the numpy wheel about 3 MB.
         maximumFileSizeToCacheInBytes: 32 * 1024 * 1024,
         cleanupOutdatedCaches: true,
+        // Keeps the previous build's hashed files for tabs still running it (public/sw-keep.js).
+        importScripts: ["sw-keep.js"],
         navigateFallbackDenylist: [/embed-example\.html$/],
       },
     }),

@@ -2,6 +2,10 @@
 // version is waiting. Where service workers or storage are refused (a sandboxed iframe, storage
 // blocked), this does nothing and the page keeps working online. html[data-offline] is the
 // test hook: "ready" once everything is cached for offline use.
+//
+// Only the tab whose Reload was clicked reloads. The others keep running the build they loaded
+// (the service worker keeps that build's files while they are open, public/sw-keep.js) and say
+// so; their own Reload later keeps the scene (the link), the Python edits and the score (storage).
 import { registerSW } from "virtual:pwa-register";
 
 export function registerOffline(bar: HTMLElement): void {
@@ -12,20 +16,53 @@ export function registerOffline(bar: HTMLElement): void {
     supported = false; // an opaque origin may throw on the mere access
   }
   if (!supported) return;
+  let chosen = false;
+  let registration: ServiceWorkerRegistration | undefined;
+  const reloadOnce = () => {
+    if (document.documentElement.dataset.reloading === undefined) {
+      document.documentElement.dataset.reloading = "";
+      location.reload();
+    }
+  };
+  const reload = () => {
+    chosen = true;
+    // Waiting: let it take over, then reload (onNeedReload). Already active (another tab took
+    // it): there is nothing to wait for.
+    if (registration?.waiting) void update(true);
+    else reloadOnce();
+  };
+  let update: (reload?: boolean) => Promise<void> = async () => {};
   try {
-    const update = registerSW({
+    update = registerSW({
       onOfflineReady: () => (document.documentElement.dataset.offline = "ready"),
-      onNeedRefresh: () => showUpdate(bar, () => void update(true)),
+      onNeedRefresh: () => showUpdate(bar, "A new version of the lab is available.", reload),
+      onNeedReload: () => {
+        if (chosen) return reloadOnce();
+        showUpdate(
+          bar,
+          "A new version of the lab was loaded in another tab. This tab keeps the version it opened with; reload when you like (your scene, edits and score are kept).",
+          reload,
+        );
+        bar.dataset.state = "elsewhere";
+      },
+      onRegisteredSW: (_url, r) => {
+        registration = r;
+        // Lets the service worker drop the files of builds no open tab runs any more.
+        r?.active?.postMessage({ type: "raytri:prune" });
+      },
       onRegisterError: () => (document.documentElement.dataset.offline = "unavailable"),
+    });
+    navigator.serviceWorker.addEventListener("controllerchange", () => {
+      if (chosen) reloadOnce();
     });
   } catch {
     document.documentElement.dataset.offline = "unavailable";
   }
 }
 
-function showUpdate(bar: HTMLElement, reload: () => void): void {
+function showUpdate(bar: HTMLElement, message: string, reload: () => void): void {
   const text = document.createElement("span");
-  text.textContent = "A new version of the lab is available.";
+  text.textContent = message;
   const button = document.createElement("button");
   button.type = "button";
   button.textContent = "Reload";
@@ -34,7 +71,9 @@ function showUpdate(bar: HTMLElement, reload: () => void): void {
   const later = document.createElement("button");
   later.type = "button";
   later.textContent = "Later";
+  later.dataset.testid = "update-later";
   later.addEventListener("click", () => (bar.hidden = true));
   bar.replaceChildren(text, button, later);
+  bar.dataset.state = "waiting";
   bar.hidden = false;
 }
