@@ -26,10 +26,14 @@ export function registerOffline(bar: HTMLElement): void {
   };
   const reload = () => {
     chosen = true;
-    // Waiting: let it take over, then reload (onNeedReload). Already active (another tab took
-    // it): there is nothing to wait for.
-    if (registration?.waiting) void update(true);
-    else reloadOnce();
+    // Waiting: let it take over, then reload. A controlled tab hears controllerchange; a tab the
+    // worker never controlled (the first visit) only sees the worker become active. Already
+    // active (another tab chose first): nothing to wait for.
+    const waiting = registration?.waiting;
+    if (!waiting) return reloadOnce();
+    waiting.addEventListener("statechange", () => waiting.state === "activated" && reloadOnce());
+    setTimeout(reloadOnce, 10_000);
+    void update(true);
   };
   let update: (reload?: boolean) => Promise<void> = async () => {};
   try {
