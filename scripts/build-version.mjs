@@ -12,9 +12,13 @@ if (!id || !outDir) {
 const out = resolve(outDir);
 const env = { ...process.env, RAYTRI_BUILD: id };
 for (const [command, args] of [
-  ["npx", ["vite", "build", "--outDir", out, "--emptyOutDir", "--logLevel", "warn"]],
+  ["npx", ["vite", "build", "--outDir", out, "--emptyOutDir", "--logLevel", "error"]],
   [process.execPath, ["scripts/compress-dist.mjs", out]],
 ]) {
-  const result = spawnSync(command, args, { stdio: "inherit", env });
-  if (result.status !== 0) process.exit(result.status ?? 1);
+  // Quiet unless it fails (Vite's timing notes on a busy machine are not news).
+  const result = spawnSync(command, args, { encoding: "utf8", env });
+  if (result.status !== 0) {
+    process.stderr.write(result.stdout + result.stderr);
+    process.exit(result.status ?? 1);
+  }
 }

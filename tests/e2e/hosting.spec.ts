@@ -136,38 +136,7 @@ test.describe("with the service worker", () => {
       copyFileSync(testInfo.outputPath(name), `${SHOTS}/${name}`);
     }
 
-    for (const [p, n] of [
-      [one, "one"],
-      [two, "two"],
-    ] as const)
-      p.on("console", (m) => console.log(n, m.text()));
-    console.log(
-      "before click",
-      await one.evaluate(async () => {
-        const r = await navigator.serviceWorker.getRegistration();
-        return JSON.stringify({
-          w: r?.waiting?.state,
-          a: r?.active?.state,
-          i: r?.installing?.state,
-          c: navigator.serviceWorker.controller?.state,
-        });
-      }),
-    );
     await one.getByTestId("update-reload").click();
-    await one.waitForTimeout(5000);
-    console.log(
-      "after click",
-      await one.evaluate(async () => {
-        const r = await navigator.serviceWorker.getRegistration();
-        return JSON.stringify({
-          w: r?.waiting?.state,
-          a: r?.active?.state,
-          i: r?.installing?.state,
-          c: navigator.serviceWorker.controller?.state,
-          m: document.querySelector('meta[name="raytri-build"]')?.getAttribute("content"),
-        });
-      }),
-    );
     await expect.poll(() => buildOf(one), { timeout: 60_000 }).toBe("b");
     await expect(one.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 90_000 });
 

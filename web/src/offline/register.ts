@@ -44,7 +44,7 @@ export function registerOffline(bar: HTMLElement): void {
         if (chosen) return reloadOnce();
         showUpdate(
           bar,
-          "A new version of the lab was loaded in another tab. This tab keeps the version it opened with; reload when you like (your scene, edits and score are kept).",
+          "Another tab has the new version; this one keeps its own. Reload when you like: your scene, edits and score are kept.",
           reload,
         );
         bar.dataset.state = "elsewhere";
