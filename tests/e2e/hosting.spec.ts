@@ -162,7 +162,7 @@ test.describe("with the service worker", () => {
     await expect(two.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 90_000 });
     await two.getByTestId("tab-python").click();
     await expect(two.getByTestId("python-status")).toContainText("saved edits to intersect.py are back");
-    expect(two.url()).toContain("P=0.3");
+    expect(two.url()).toContain("P=0.2,0.2,1.5"); // the scene as moved on the old build
     // No tab runs build a any more: its kept files go.
     await expect
       .poll(
