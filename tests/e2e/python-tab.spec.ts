@@ -50,6 +50,7 @@ test("an edited solver changes the answer; Reset restores the shipped one", asyn
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "outside");
   await settledScene(page);
   await page.getByTestId("python-reset").click();
+  await page.getByTestId("python-reset-confirm").click(); // edits are discarded only when confirmed
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped");
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "inside");
   await expect(page.locator(".cm-content")).not.toContainText("_shipped");
@@ -76,6 +77,7 @@ test("a broken solver shows its traceback and the page keeps the last good solve
 
   // A runtime error, too (after Reset, so only this edit is wrong).
   await page.getByTestId("python-reset").click();
+  await page.getByTestId("python-reset-confirm").click(); // edits are discarded only when confirmed
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped");
   await appendToFile(page, "closest.py", "\n\ndef closest_point(*args):\n    return 1 / 0\n");
   await page.getByTestId("python-run").click();
@@ -117,6 +119,7 @@ test("Reset starts a fresh Python: a monkeypatched numpy does not outlive it", a
   await expect(page.getByTestId("verdict-solver")).toBeVisible();
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-solver", "edited");
   await page.getByTestId("python-reset").click();
+  await page.getByTestId("python-reset-confirm").click();
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped", { timeout: 60_000 });
   await expect(page.getByTestId("verdict")).toHaveAttribute("data-solver", "shipped");
   await expect(page.getByTestId("verdict-solver")).toBeHidden();
@@ -162,6 +165,7 @@ test("an edited solver cannot forge the worker's answers, during the edit or aft
   }
   expect(alphas).not.toContain(42);
   await page.getByTestId("python-reset").click();
+  await page.getByTestId("python-reset-confirm").click();
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "shipped", { timeout: 60_000 });
   await page.waitForTimeout(500);
   await expectPythonMatches(page);
