@@ -97,3 +97,32 @@ test("a degenerate triangle explains that n = 0", async ({ page }) => {
   await expect(verdict).toContainText(/collinear/i);
   expect(await value(page, "u")).toBeNull();
 });
+
+test("far from the triangle the verdict is exact: clear misses are misses, whatever the tolerance", async ({
+  page,
+}) => {
+  for (const [hash, status] of [
+    ["#v1=0,0,0&v2=1,0,0&v3=0,1,0&P=-3,-3,1e17&r=0,0,-1", "outside"],
+    ["#v1=0,0,0&v2=1,0,0&v3=0,1,0&P=1000,0.25,1e20&r=0,0,-1", "outside"],
+    ["#v1=0,0,0&v2=1e20,0,0&v3=0,1e-20,0&P=1e19,-1e-21,1&r=0,0,-1", "outside"],
+  ] as const) {
+    await openApp(page, hash);
+    await settledScene(page);
+    await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", status);
+  }
+});
+
+test("where floats and exact arithmetic disagree, the verdict is exact and one line says so", async ({ page }) => {
+  await openApp(page, "#v1=0,0,0&v2=0.1,0,0&v3=0,0.3,0&P=0.01,0.27,1&r=0,0,-1");
+  await settledScene(page);
+  await expect(page.getByTestId("verdict")).toHaveAttribute("data-value", "inside");
+  await expect(page.getByTestId("verdict")).toHaveAttribute("data-boundary", "e23");
+  const note = page.getByTestId("float-note");
+  await expect(note).toBeVisible();
+  await expect(note).toHaveAttribute("data-decided-by", "exact");
+  await expect(note).toContainText("Floats alone would say “outside”");
+  // An ordinary scene: floats decide, no note.
+  await openApp(page, "#P=0.5,0.5,1.5");
+  await settledScene(page);
+  await expect(page.getByTestId("float-note")).toBeHidden();
+});

@@ -7,6 +7,7 @@ import { mountVerdict } from "./verdict";
 import { mountEquation } from "./equation";
 import { mountSolution } from "./solution";
 import { mountStale } from "./stale";
+import { mountFloatNote } from "./float-note";
 
 export { observeTex } from "./katex-block";
 
@@ -28,6 +29,7 @@ export function mountPanels(els: PanelElements, store: Store, options: PanelOpti
   const disposers = [
     mountEngine(els.engine, store, options.onRetry),
     mountVerdict(els.verdict, store),
+    mountFloatNote(els.verdict, store),
     () => equation.dispose(),
     mountSolution(els.solution, store),
   ];

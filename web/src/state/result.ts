@@ -22,8 +22,14 @@ export interface Intersection {
   point_uv: Vec3 | null;
   behind: boolean;
   boundary: Boundary | null;
-  /** Python's rounding bounds on α, u, v: the inside test allows this much below 0 or above 1. */
+  /** Python's proven rounding bounds on α, u, v (null when the float solve is not to be trusted). */
   tolerance: Vec3 | null;
+  /** Who decided the verdict: the float numbers (clear of every boundary) or exact arithmetic. */
+  decided_by?: "float" | "exact";
+  /** What the lecture's plain test on the float numbers says, when it disagrees with the exact verdict. */
+  float_verdict?: { status: Intersection["status"]; boundary: Boundary | null; behind: boolean } | null;
+  /** The exact solution rounded to float, when exact arithmetic decided. */
+  exact?: { alpha: number; u: number; v: number } | null;
 }
 
 export interface ClosestPoint {
