@@ -4,7 +4,7 @@ import { readdirSync, readFileSync } from "node:fs";
 import { join, relative } from "node:path";
 import katex from "katex";
 import { describe, expect, it } from "vitest";
-import { KATEX_OPTIONS } from "../../web/src/panels/katex-block";
+import { KATEX_OPTIONS } from "../../web/src/ui/katex-block";
 import { texInsideTest } from "../../web/src/lesson/steps";
 import {
   colorOf,

@@ -2,7 +2,7 @@
 // exercise's scenes and answers, the gallery's permalinks.
 import { describe, expect, it } from "vitest";
 import { STEPS, clampStep, texInsideTest } from "../../web/src/lesson/steps";
-import { UV_MAX, UV_MIN, moveAlongPlane, svgToUv, uvToSvg } from "../../web/src/lesson/uv-math";
+import { UV_MAX, UV_MIN, moveAlongPlane, svgToUv, uvToSvg } from "../../web/src/panels/uv-math";
 import { expectedGuess, explainingStep, pickScene } from "../../web/src/lesson/exercise-pick";
 import { CASES, caseHash } from "../../web/src/cases/cases";
 import { parseHash } from "../../web/src/state/hash";

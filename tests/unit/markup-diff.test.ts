@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import katex from "katex";
-import { decodeText, textDiff } from "../../web/src/panels/markup-diff";
+import { decodeText, textDiff } from "../../web/src/ui/markup-diff";
 import { texMatrix, texNumericSystem } from "../../web/src/panels/tex";
 import { DEFAULT_ANSWER } from "./fixtures";
 

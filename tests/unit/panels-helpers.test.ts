@@ -4,7 +4,7 @@ import { DEFAULT_SETTINGS } from "../../web/src/state/settings";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
 import { hookJson, hookNumber } from "../../web/src/panels/hooks";
 import { engineView } from "../../web/src/panels/engine-text";
-import { mathSegments } from "../../web/src/panels/dom";
+import { mathSegments } from "../../web/src/ui/dom";
 import { createGate } from "../../web/src/panels/gate";
 import { showNumber, showVec } from "../../web/src/panels/text";
 

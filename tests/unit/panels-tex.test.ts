@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import katex from "katex";
-import { KATEX_OPTIONS } from "../../web/src/panels/katex-block";
+import { KATEX_OPTIONS } from "../../web/src/ui/katex-block";
 import type { Intersection } from "../../web/src/state/result";
 import { DEFAULT_ANSWER } from "./fixtures";
 import {

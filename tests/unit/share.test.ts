@@ -1,8 +1,8 @@
 import { execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
 import { beforeAll, describe, expect, it } from "vitest";
-import { wrapText } from "../../web/src/share/image";
-import { pythonSnippet } from "../../web/src/share/python";
+import { wrapText } from "../../web/src/toolbar/image";
+import { pythonSnippet } from "../../web/src/toolbar/python";
 import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
 import { nextThemeChoice, resolveTheme } from "../../web/src/theme/resolve";
 

@@ -36,7 +36,7 @@ solver = connectSolver(store, actions, hooks ? { onWorker: hooks.onWorker, memor
 const viewChunk = import("./view");
 const panelsChunk = import("./panels");
 const lessonChunk = import("./lesson");
-const toolbarChunk = import("./share/toolbar");
+const toolbarChunk = import("./toolbar/toolbar");
 mountCoordinates(byId("handles-panel"), store, actions);
 mountNotices(byId("notices"), store, actions);
 syncHash(store, actions);

@@ -35,7 +35,7 @@ export function installHooks(app: App, solver: () => SolverClient | null): Hooks
   Object.assign(window, { __raytri: hook });
   const tex = { renders: 0, patched: 0, skipped: 0, ms: 0 };
   hook.tex = tex;
-  void import("../panels/katex-block").then(({ observeTex }) =>
+  void import("../ui/katex-block").then(({ observeTex }) =>
     observeTex((work, ms) => {
       if (work === "rendered") tex.renders++;
       else tex[work]++;

@@ -5,7 +5,7 @@ import { effect, signal } from "@preact/signals-core";
 import type { Actions } from "../state/actions";
 import { formatNumber } from "../state/format";
 import type { Store } from "../state/store";
-import { h, setText } from "../panels/dom";
+import { h, setText } from "../ui/dom";
 import type { ViewHandle } from "../view";
 import { STEPS } from "./steps";
 import { expectedGuess, explainingStep, pickScene, type Guess } from "./exercise-pick";

@@ -3,7 +3,7 @@
 import { effect } from "@preact/signals-core";
 import { CASES, caseHash, findCase } from "../cases/cases";
 import type { Actions } from "../state/actions";
-import { h, mathText, setText } from "../panels/dom";
+import { h, mathText, setText } from "../ui/dom";
 import { sameScene } from "../state/scene";
 import type { Store } from "../state/store";
 

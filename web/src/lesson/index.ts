@@ -6,13 +6,13 @@ import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { mountFaceOn } from "./camera-tween";
-import { mountDistancePanel } from "./distance-panel";
+import { mountDistancePanel } from "../panels/distance-panel";
 import { mountExercise } from "./exercise";
 import { mountGallery } from "./gallery";
 import { mountModeSwitch } from "./mode-switch";
 import { mountPythonTab, type PythonTab } from "../python/python-tab";
 import { mountTabs } from "./tabs";
-import { mountUvInset } from "./uv-inset";
+import { mountUvInset } from "../panels/uv-inset";
 import { mountWalkthrough } from "./walkthrough";
 
 export interface LessonElements {

@@ -1,7 +1,7 @@
 // The mode switch: one ray P + αr, or the distance from P to the triangle (r = n̂).
 // Writes settings.mode (mode=distance in the hash); "fan" belongs to another feature.
 import { effect } from "@preact/signals-core";
-import { h } from "../panels/dom";
+import { h } from "../ui/dom";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 

@@ -2,7 +2,7 @@
 // none), so the page stays uncluttered. The walkthrough tab is open exactly when settings.step is
 // set (step=N in the hash); the other tabs are page state.
 import { effect, signal } from "@preact/signals-core";
-import { h } from "../panels/dom";
+import { h } from "../ui/dom";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 

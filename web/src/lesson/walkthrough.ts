@@ -3,9 +3,9 @@
 // PageDown/PageUp (what presentation clickers send). The step lives in the hash (step=N).
 import { effect } from "@preact/signals-core";
 import { addShortcut } from "../inputs/shortcuts";
-import { h, mathSegments, setText } from "../panels/dom";
+import { h, mathSegments, setText } from "../ui/dom";
 import type { ColorName } from "../state/palette";
-import { TexBlock } from "../panels/katex-block";
+import { TexBlock } from "../ui/katex-block";
 import type { Actions } from "../state/actions";
 import { lessonKeysEnabled } from "../state/settings";
 import type { Store } from "../state/store";

@@ -3,7 +3,7 @@
 import { effect } from "@preact/signals-core";
 import type { Store } from "../state/store";
 import { engineView } from "./engine-text";
-import { h, setText } from "./dom";
+import { h, setText } from "../ui/dom";
 
 export function mountEngine(root: HTMLElement, store: Store, onRetry?: () => void): () => void {
   const spinner = h("span", { class: "engine-spinner", "aria-hidden": "true" });

@@ -3,7 +3,7 @@
 import { effect, signal, type ReadonlySignal } from "@preact/signals-core";
 import type { Store } from "../state/store";
 import type { Result } from "../state/result";
-import { TexBlock } from "./katex-block";
+import { TexBlock } from "../ui/katex-block";
 import {
   texDeterminant,
   texEdges,
@@ -16,7 +16,7 @@ import {
 } from "./tex";
 import { hookJson, setValue } from "./hooks";
 import { createGate } from "./gate";
-import { h, setText } from "./dom";
+import { h, setText } from "../ui/dom";
 
 export interface EquationPanel {
   /** The answer the panel shows right now (it may trail store.result by one gate interval). */

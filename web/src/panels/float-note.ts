@@ -4,7 +4,7 @@
 import { effect } from "@preact/signals-core";
 import type { Store } from "../state/store";
 import { boundaryText } from "./describe";
-import { h, setText } from "./dom";
+import { h, setText } from "../ui/dom";
 
 const WORDS = { inside: "inside", outside: "outside", parallel: "parallel", degenerate: "degenerate" } as const;
 

@@ -9,7 +9,7 @@ import { mountSolution } from "./solution";
 import { mountStale } from "./stale";
 import { mountFloatNote } from "./float-note";
 
-export { observeTex } from "./katex-block";
+export { observeTex } from "../ui/katex-block";
 
 export interface PanelElements {
   engine: HTMLElement;

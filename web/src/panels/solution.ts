@@ -4,13 +4,13 @@ import { effect } from "@preact/signals-core";
 import type { Store } from "../state/store";
 import type { Intersection } from "../state/result";
 import type { Vec3 } from "../state/scene";
-import { TexBlock } from "./katex-block";
+import { TexBlock } from "../ui/katex-block";
 import { texPointAlphaFormula, texPointUVFormula, texPointValue } from "./tex";
 import { insideChecks } from "./checks";
 import { createGate } from "./gate";
 import { hookJson, hookNumber, setValue } from "./hooks";
 import { showNumber } from "./text";
-import { h, mathText, setText } from "./dom";
+import { h, mathText, setText } from "../ui/dom";
 
 type Unknown = "alpha" | "u" | "v";
 

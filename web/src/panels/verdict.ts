@@ -6,7 +6,7 @@ import type { Result } from "../state/result";
 import { formatNumber } from "../state/format";
 import { describeVerdict, type VerdictTone } from "./describe";
 import { createAnnouncer } from "./announce";
-import { h, mathText, setText } from "./dom";
+import { h, mathText, setText } from "../ui/dom";
 
 const ICON: Record<VerdictTone, string> = { waiting: "…", inside: "✓", outside: "✗", none: "∅", error: "!" };
 

@@ -5,7 +5,7 @@
 // shipped files in a fresh Python, after asking, and keeps the discarded edits for one undo.
 // Edits are saved in the browser as they are typed (saved.ts) and come back when the tab opens.
 import { effect } from "@preact/signals-core";
-import { h, setText } from "../panels/dom";
+import { h, setText } from "../ui/dom";
 import type { SolverClient } from "../solver/client";
 import { SOLVER_SOURCES } from "../solver/sources";
 import type { Store } from "../state/store";

@@ -5,8 +5,8 @@ import { effect } from "@preact/signals-core";
 import { formatNumber, formatVec } from "../state/format";
 import type { Region } from "../state/result";
 import type { Store } from "../state/store";
-import { h, mathText, setText } from "../panels/dom";
-import { hookJson, hookNumber, setValue } from "../panels/hooks";
+import { h, mathText, setText } from "../ui/dom";
+import { hookJson, hookNumber, setValue } from "./hooks";
 
 const REGION_TEXT: Record<Region, string> = {
   face: "the face: the foot of the perpendicular is inside the triangle",

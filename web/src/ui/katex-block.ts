@@ -3,7 +3,7 @@
 // tags as the old, and only the changed text nodes are rewritten (no new elements to style
 // and lay out). Anything else replaces the markup.
 import katex, { type TrustContext } from "katex";
-import "./tex.css";
+import "../panels/tex.css";
 import { textDiff } from "./markup-diff";
 
 /** paint()'s classes: c-r, c-e12, …, c-ok, c-bad (tex.css colours them from the palette). */

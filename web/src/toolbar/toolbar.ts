@@ -1,7 +1,7 @@
 // The toolbar in the top bar: presenter mode, fullscreen, theme, and sharing (copy link, save
 // image, copy as Python). Plain buttons, so Tab reaches each; the outcome is said in a status line.
 import { effect } from "@preact/signals-core";
-import { h, setText } from "../panels/dom";
+import { h, setText } from "../ui/dom";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
