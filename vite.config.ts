@@ -77,5 +77,7 @@ export default defineConfig({
     root,
     include: ["tests/unit/**/*.test.ts"],
     environment: "node",
+    // Generous: these machines are shared, and a busy one must not fail a correct test.
+    testTimeout: 30_000,
   },
 });

@@ -150,30 +150,18 @@ test("locked handles cannot be dragged in the iframe; P and r can", async ({ pag
 });
 
 test("an origin= that is not an origin fails closed: no parent is heard or posted to", async ({ page }) => {
-  const parentUrl = `${PARENT_BASE}bad-origin.html`;
-  await page.route(parentUrl, (route) =>
-    route.fulfill({
-      contentType: "text/html",
-      body: `<!doctype html><iframe id="lab" src="${APP}#embed=1&origin=localhost:8794" width="600" height="450"></iframe>
-        <script>window.__got = []; addEventListener("message", (e) => window.__got.push(e.data));</script>`,
-    }),
-  );
-  await page.goto(parentUrl);
+  await page.goto(`${EXAMPLE}&options=${encodeURIComponent("embed=1&origin=localhost:8794")}`);
   const frame = await appFrame(page);
   const inLab = page.frameLocator("#lab");
   await expect(inLab.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
   await expect(inLab.getByTestId("notices")).toContainText("no embedding page will be heard");
   const before = await frameScene(frame);
-  await page.evaluate(() =>
-    (document.getElementById("lab") as HTMLIFrameElement).contentWindow!.postMessage(
-      { type: "raytri:set", scene: { P: [1, 1, 1] } },
-      "*",
-    ),
-  );
+  await page.getByLabel("x").fill("1");
+  await page.getByTestId("send").click(); // the example page sends raytri:set to the lab
   await expect.poll(async () => (await counts(frame)).ignored).toBeGreaterThanOrEqual(1);
   expect((await counts(frame)).accepted).toBe(0);
   expect(await frameScene(frame)).toEqual(before);
-  expect(await page.evaluate(() => (window as unknown as { __got: unknown[] }).__got)).toEqual([]);
+  expect(await received(page)).toEqual([]); // neither raytri:ready nor any result was posted
 });
 
 test("the embedding page may set a handle it locked", async ({ page }) => {
