@@ -126,6 +126,13 @@ def _solve(P: np.ndarray, vertices: dict[str, np.ndarray]) -> ClosestPoint:
     n_hat = scene.n / np.linalg.norm(scene.n)
     numbers = scene.rays(n_hat[None, :], decide=False)
     alpha, u, v = (float(x[0]) for x in (numbers.alpha, numbers.u, numbers.v))
+    if not np.all(np.isfinite([alpha, u, v, *n_hat])):
+        # A sliver whose float n rounds to (nearly) 0 but is not 0 for the numbers as written:
+        # n̂ and the foot's α, u, v come from the exact n instead (rare, and slower).
+        exact = scene.exact()
+        n_float = np.array([float(c) for c in exact.n])
+        n_hat = n_float / np.linalg.norm(n_float)
+        alpha, u, v = exact.solution(exact.n) or (np.nan, np.nan, np.nan)
     foot = P + alpha * n_hat
     region, by = _region(scene, P, vertices)
     if region == "face":

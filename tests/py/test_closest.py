@@ -1,6 +1,7 @@
 """raytri.closest_point: each region, brute force, degenerate triangles, scaling."""
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -144,3 +145,13 @@ def test_distance_matches_brute_force_and_closest_is_in_the_triangle(P, v1, v2, 
     n = np.cross(e12, e13)
     assert abs((closest - v1) @ n) / np.linalg.norm(n) <= scale
     assert np.min(np.linalg.norm(samples - closest, axis=1)) <= cell + scale
+
+
+def test_a_sliver_whose_float_normal_vanishes_still_has_a_closest_point():
+    # v3 = 2 v2 − v1 in floats is not collinear for the decimals as written: n ≠ 0 exactly,
+    # though e12 × e13 rounds to (almost) 0. The answer must still be finite and on the triangle.
+    v1, v2, v3 = [-0.4, -0.8, 2.8], [4.4, 1.2, 4.5], [9.200000000000001, 3.2, 6.2]
+    result = closest_point([-1.6, -4.2, 2.6], v1, v2, v3)
+    assert result.status == "ok"
+    assert result.distance is not None and math.isfinite(result.distance)
+    assert result.region in {"face", "e12", "e13", "e23", "v1", "v2", "v3"}
