@@ -153,5 +153,6 @@ def test_a_sliver_whose_float_normal_vanishes_still_has_a_closest_point():
     v1, v2, v3 = [-0.4, -0.8, 2.8], [4.4, 1.2, 4.5], [9.200000000000001, 3.2, 6.2]
     result = closest_point([-1.6, -4.2, 2.6], v1, v2, v3)
     assert result.status == "ok"
-    assert result.distance is not None and math.isfinite(result.distance)
+    assert result.distance is not None
+    assert math.isfinite(result.distance)
     assert result.region in {"face", "e12", "e13", "e23", "v1", "v2", "v3"}
