@@ -64,3 +64,25 @@ test("dragging the (u, v) dot moves P parallel to the plane and Python's u, v fo
   // The dot shows Python's new (u, v).
   await expect(dot).toHaveAttribute("data-u", String(u));
 });
+
+test("in a 2e-6 scene the (u, v) dot and the arrow keys move P by the scene's own scale", async ({ page }) => {
+  await openApp(page, "#v1=0,0,0&v2=2e-6,0,0&v3=0,2e-6,0&P=5e-7,5e-7,1.5e-6&r=1e-7,1e-7,-1e-6");
+  await settledScene(page);
+  const dot = page.getByTestId("uv-dot");
+  const box = (await dot.boundingBox())!;
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 4; i++) await page.mouse.move(x + 3 * i, y);
+  await page.mouse.up();
+  const dragged = await settledScene(page);
+  expect(dragged.P[0]).toBeGreaterThan(5e-7); // moved right along e12, not snapped to 0
+  expect(dragged.P[0]).toBeLessThan(1e-6);
+  expect(dragged.P[1]).toBe(5e-7); // untouched coordinates keep their exact value
+  expect(dragged.P[2]).toBe(1.5e-6);
+  await page.getByTestId("handle-P").focus();
+  await page.keyboard.press("ArrowUp");
+  const keyed = await settledScene(page);
+  expect(keyed.P[1]).toBeCloseTo(6e-7, 15); // a step of 1e-7: a tenth of the scene's decade
+  expect(keyed.P[0]).toBe(dragged.P[0]);
+});
