@@ -276,3 +276,22 @@ test.describe("sandboxed iframes", () => {
     await page.locator("#sb").screenshot({ path: test.info().outputPath("sandbox-allow-scripts.png") });
   });
 });
+
+test("in an embed without the lesson tabs, P and →/← are the course page's keys, not the lab's", async ({ page }) => {
+  await openApp(page, "#embed=1&step=2");
+  await page.locator("body").click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press("p");
+  await page.keyboard.press("ArrowRight");
+  await expect(page.locator("html")).not.toHaveAttribute("data-present", "");
+  const step = await page.evaluate(
+    () =>
+      (window as unknown as { __raytri: { store: { settings: { value: { step: number | null } } } } }).__raytri.store
+        .settings.value.step,
+  );
+  expect(step).toBe(1); // as the link set it (0-based inside the store)
+  // With the tabs shown, the keys are the lab's again.
+  await openApp(page, "#embed=1&panels=tabs,walkthrough,verdict&step=2");
+  await page.locator("body").click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press("p");
+  await expect(page.locator("html")).toHaveAttribute("data-present", "");
+});
