@@ -35,7 +35,19 @@ describe("settings in the hash", () => {
       preset: "vertex-hit",
       rays: 5000,
       theme: "dark",
+      mesh: "cube",
     } satisfies Settings);
+  });
+
+  it("reads mesh= for solid mode and writes it only when it is not the cube", () => {
+    for (const mesh of ["bunny", "torus", "lprism", "file"] as const) {
+      const settings: Settings = { ...DEFAULT_SETTINGS, mode: "solid", mesh };
+      const hash = toHash(DEFAULT_SCENE, settings);
+      expect(hash).toMatch(new RegExp(`&mode=solid&mesh=${mesh}$`));
+      expect(parse(hash).settings).toEqual(settings);
+    }
+    expect(toHash(DEFAULT_SCENE, { ...DEFAULT_SETTINGS, mode: "solid" })).not.toMatch(/mesh=/);
+    expect(parse("#mode=solid").settings.mesh).toBe("cube");
   });
 
   it("round-trips through the hash, writing only what differs from the defaults", () => {
@@ -46,7 +58,7 @@ describe("settings in the hash", () => {
   });
 
   it.each([
-    ["mode=walk", "mode “walk” is not one of ray, distance, fan; ignored."],
+    ["mode=walk", "mode “walk” is not one of ray, distance, fan, solid; ignored."],
     ["step=-1", "step “-1” is not a whole number from 0 to 99; ignored."],
     ["step=2.5", "step “2.5” is not a whole number"],
     ["present=yes", "present “yes” is not 1 or 0"],
@@ -54,6 +66,7 @@ describe("settings in the hash", () => {
     ["preset=<script>", "preset “<script>” is not a case name"],
     ["rays=1e9", "rays “1e9” is not a whole number from 1 to 100000"],
     ["theme=blue", "theme “blue” is not one of light, dark"],
+    ["mesh=teapot", "mesh “teapot” is not one of cube, bunny, torus, lprism, file"],
   ])("refuses %s with a notice and keeps the default", (param, message) => {
     const { settings, problems } = parseSettings(new Map([param.split("=") as [string, string]]));
     expect(settings).toEqual(DEFAULT_SETTINGS);

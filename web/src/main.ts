@@ -3,6 +3,7 @@ import "./style.css";
 import { createApp } from "./state/actions";
 import { parseHash } from "./state/hash";
 import { connectSolver } from "./solver";
+import { connectSolid } from "./solver/solid";
 import type { SolverClient } from "./solver/client";
 import { mountCoordinates } from "./inputs/coordinates";
 import { syncHash } from "./inputs/hash-sync";
@@ -36,6 +37,8 @@ solver = connectSolver(store, actions, hooks ? { onWorker: hooks.onWorker, memor
 const viewChunk = import("./view");
 const panelsChunk = import("./panels");
 const lessonChunk = import("./lesson");
+const solidChunk = import("./lesson/solid-panel");
+const solid = connectSolid(store, actions, solver);
 const toolbarChunk = import("./share/toolbar");
 mountCoordinates(byId("handles-panel"), store, actions);
 mountNotices(byId("notices"), store, actions);
@@ -80,5 +83,7 @@ const lesson = mountLesson(
   solver,
 );
 hooks?.add({ python: lesson.python });
+const { mountSolidPanel } = await solidChunk;
+mountSolidPanel(byId("solid-panel"), store, actions, solid, byId("stage"));
 const { mountToolbar } = await toolbarChunk;
 mountToolbar(byId("toolbar"), store, actions, view);

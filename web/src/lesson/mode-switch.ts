@@ -1,4 +1,5 @@
-// The mode switch: one ray P + αr, or the distance from P to the triangle (r = n̂).
+// The mode switch: one ray P + αr, the distance from P to the triangle (r = n̂), or a ray
+// through a solid mesh.
 // Writes settings.mode (mode=distance in the hash); "fan" belongs to another feature.
 import { effect } from "@preact/signals-core";
 import { h } from "../panels/dom";
@@ -8,6 +9,7 @@ import type { Store } from "../state/store";
 const CHOICES = [
   { mode: "ray", label: "Ray crossing" },
   { mode: "distance", label: "Distance from P" },
+  { mode: "solid", label: "Solid (mesh)" },
 ] as const;
 
 export function mountModeSwitch(root: HTMLElement, store: Store, actions: Actions): () => void {

@@ -4,7 +4,7 @@
 import type { EngineState, Result, SolverAnswer } from "../state/result";
 import { sameScene, type Scene } from "../state/scene";
 import { decodeFan, fanRays, type FanResult } from "../state/fan";
-import { LatestWins } from "./latest-wins";
+import { LatestWins, type LatestWinsOptions } from "./latest-wins";
 import type { ToWorker, WorkerLike } from "./protocol";
 import { WorkerLink, type Reply, type Request } from "./worker-link";
 
@@ -56,6 +56,8 @@ export class SolverClient {
   private readonly solves: LatestWins<Scene>;
   private readonly fans: LatestWins<FanJob>;
   private load: LoadRequest | null = null;
+  /** Channels added by other features (solid mode): pumped and told of restarts like these. */
+  private readonly extra: LatestWins<never>[] = [];
   /** What the current worker runs: a fresh worker always runs the shipped solver. */
   private running: "shipped" | "edited" = "shipped";
   private fresh: ((outcome: LoadOutcome) => void) | null = null;
@@ -80,6 +82,7 @@ export class SolverClient {
         this.running = "shipped";
         this.solves.workerStopped(true); // the next worker may run another solver: solve again
         this.fans.workerStopped(false);
+        for (const channel of this.extra) channel.workerStopped(true); // a new worker holds no mesh
       },
       startTimeoutMs: options.startTimeoutMs,
       maxRestarts: options.maxRestarts,
@@ -130,6 +133,13 @@ export class SolverClient {
   fan(job: FanJob | null): void {
     if (job) this.fans.request(job);
     else this.fans.cancel();
+  }
+
+  /** A latest-wins channel of another feature over this link (solid mode's mesh, crossings, voxels). */
+  channel<Job>(options: Omit<LatestWinsOptions<Job>, "link">): LatestWins<Job> {
+    const channel = new LatestWins<Job>({ ...options, link: this.link });
+    this.extra.push(channel as unknown as LatestWins<never>);
+    return channel;
   }
 
   /** Start a fresh worker (the Retry button); the latest scene is solved again. */
@@ -188,6 +198,7 @@ export class SolverClient {
     this.sendLoad();
     this.solves.pump();
     this.fans.pump();
+    for (const channel of this.extra) channel.pump();
   }
 
   /** Edited files go out once no solve is in flight; solves wait until they are answered. */

@@ -24,7 +24,26 @@ export type ToWorker =
   /** Edited solver files ({"intersect.py": text, …}); tried on `scene` before they are kept. */
   | { type: "load"; id: number; files: Record<string, string>; scene: Scene }
   | FanRequest
+  | SolidRequest
   | { type: "ping"; id: number };
+
+/**
+ * Solid mode (solver/solid-worker.ts, raytri.mesh_web). A mesh to load: a built-in by its
+ * raytri.shapes name, the npm package bunny, or the user's STL file as transferred bytes.
+ */
+export type SolidRequest =
+  | { type: "mesh-load"; id: number; builtin?: string; bunny?: boolean; stl?: ArrayBuffer }
+  | { type: "mesh-crossings"; id: number; P: Scene["P"]; r: Scene["r"] }
+  | { type: "mesh-voxelize"; id: number; n: number };
+
+/**
+ * "mesh-answer": load's summary JSON and, when it worked, mesh_bytes' frame; "mesh-crossings"
+ * answers crossings' JSON; "mesh-voxels" voxelize's frame (transferred).
+ */
+export type SolidAnswer =
+  | { type: "mesh-answer"; id: number; json: string; buffer: ArrayBuffer | null; ms: number }
+  | { type: "mesh-crossings-answer"; id: number; json: string; ms: number }
+  | { type: "mesh-voxels"; id: number; buffer: ArrayBuffer; ms: number };
 
 /** A ray fan (mode=fan): N directions as 3N float64, transferred (not copied) to the worker. */
 export interface FanRequest {
@@ -53,6 +72,7 @@ export type FromWorker =
   /** The edited files are in use (ok), or were refused with Python's traceback (the last good kept). */
   | { type: "loaded"; id: number; ok: boolean; traceback: string }
   | FanAnswer
+  | SolidAnswer
   | { type: "pong"; id: number };
 
 /** The minimal Worker surface the client uses, so tests can pass a fake. */

@@ -4,6 +4,7 @@
 // and ray fans (mode=fan) with raytri.fan.fan_bytes.
 import { loadPyodide, type PyodideAPI } from "pyodide";
 import type { FanRequest, FromWorker, SolverSource, ToWorker } from "./protocol";
+import { handleSolid, isSolidRequest } from "./solid-worker";
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -248,6 +249,10 @@ function handle(message: ToWorker): void {
     post({ type: "answer", id: message.id, json, ms: performance.now() - t });
   } else if (message.type === "fan") {
     answerFan(message);
+    // ---- solid mode (solver/solid-worker.ts) ----
+  } else if (isSolidRequest(message)) {
+    void handleSolid(runtime, message, post);
+    // ---- end of solid mode ----
   } else if (message.type === "ping") {
     post({ type: "pong", id: message.id });
   }

@@ -8,7 +8,8 @@ import type { ParsedHash } from "./hash";
 import { isLocked } from "./lock";
 import type { EngineState, Result } from "./result";
 import { checkScenePatch, sameScene, sameVec3, type HandleName, type Scene } from "./scene";
-import { MAX_RAYS, sameSettings, type Mode, type Settings, type Theme } from "./settings";
+import { MAX_RAYS, MESHES, sameSettings, type MeshName, type Mode, type Settings, type Theme } from "./settings";
+import { EMPTY_SOLID, type CrossingsAnswer, type MeshData, type SolidState, type VoxelGrid } from "./solid";
 import { clampStep, STEP_MODES } from "./steps";
 import type { Store } from "./store";
 
@@ -25,7 +26,7 @@ export type Outcome = { ok: true } | { ok: false; reason: string };
 export interface CaseScene {
   name: string;
   title: string;
-  mode: Exclude<Mode, "fan">;
+  mode: Exclude<Mode, "fan" | "solid">;
   scene: Scene;
 }
 
@@ -58,6 +59,21 @@ export interface Actions {
   setEngine(state: EngineState): void;
   receiveResult(result: Result): void;
   receiveFan(fan: FanResult | null): void;
+  // Solid mode (mode=solid).
+  /** Chooses the solid's mesh (mesh=… in the link); "file" is set by loading the user's STL. */
+  setMesh(mesh: unknown): Outcome;
+  /** A mesh is being loaded (the built-in's name, or the file's). */
+  loadingMesh(what: string): void;
+  /** Python holds this mesh now (mesh=file for the user's own). */
+  receiveMesh(mesh: MeshData): void;
+  /** Python refused a mesh: the one on screen stays, and the message says why. */
+  meshFailed(error: string): void;
+  receiveCrossings(answer: CrossingsAnswer | null): void;
+  /** A voxel grid of n cells per axis was asked for (null: none is being made). */
+  voxelizing(n: number | null): void;
+  receiveVoxels(grid: VoxelGrid | null): void;
+  /** Count like a naive inclusive test (both triangles of a shared edge). */
+  setNaive(naive: boolean): void;
 }
 
 export interface App {
@@ -93,6 +109,8 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
   const dragging = signal<HandleName | null>(null);
   const fan = signal<FanResult | null>(null);
   const late = signal(false);
+  const solid = signal<SolidState>(EMPTY_SOLID);
+  const patchSolid = (patch: Partial<SolidState>) => (solid.value = { ...solid.peek(), ...patch });
   const current = computed(() => result.value !== null && sameScene(result.value.scene, scene.value));
   const fanCurrent = computed(
     () => fan.value !== null && sameScene(fan.value.scene, scene.value) && fan.value.count === settings.value.rays,
@@ -194,6 +212,25 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     setEngine: (state) => (engine.value = state),
     receiveResult: (answer) => (result.value = answer),
     receiveFan: (answer) => (fan.value = answer),
+    setMesh(mesh) {
+      if (typeof mesh !== "string" || !(MESHES as readonly string[]).includes(mesh))
+        return refuse(`The mesh must be one of ${MESHES.join(", ")}.`);
+      writeSettings({ ...settings.peek(), mesh: mesh as MeshName });
+      return { ok: true };
+    },
+    loadingMesh: (what) => patchSolid({ loading: what, error: null }),
+    receiveMesh(mesh) {
+      batch(() => {
+        // A new mesh: the old crossings and voxels answer another solid.
+        patchSolid({ mesh, loading: null, error: null, crossings: null, voxels: null });
+        if (mesh.name === "file") writeSettings({ ...settings.peek(), mesh: "file" });
+      });
+    },
+    meshFailed: (error) => patchSolid({ loading: null, error }),
+    receiveCrossings: (answer) => patchSolid({ crossings: answer }),
+    voxelizing: (n) => patchSolid({ voxelizing: n }),
+    receiveVoxels: (grid) => patchSolid({ voxels: grid, voxelizing: null }),
+    setNaive: (naive) => patchSolid({ naive }),
   };
 
   // "late" waits LATE_MS before it marks an answer that trails the scene: every drag has a frame
@@ -213,7 +250,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     }
   });
 
-  const store: Store = { scene, settings, result, engine, current, late, notices, dragging, fan, fanCurrent };
+  const store: Store = { scene, settings, result, engine, current, late, notices, dragging, fan, fanCurrent, solid };
   return {
     store,
     actions,

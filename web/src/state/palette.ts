@@ -13,6 +13,11 @@ export const COLORS = {
   fanU: "#1d4ed8", // u < 0: u multiplies e12, so e12's blue
   fanV: "#047857", // v < 0: v multiplies e13, so e13's green
   fanSum: "#a16207", // u + v > 1: beyond the edge e23, amber
+  // Solid mode (mode=solid): the mesh, where the ray enters and leaves it, and its voxels.
+  solid: "#64748b",
+  enter: "#047857", // into the solid, green
+  leave: "#b91c1c", // out of it, red
+  voxel: "#1d4ed8",
 } as const;
 
 export type ColorName = keyof typeof COLORS;
@@ -93,6 +98,10 @@ export const THEMES: Readonly<Record<ThemeName, ThemeColors>> = {
       fanU: "#60a5fa",
       fanV: "#34d399",
       fanSum: "#fbbf24",
+      solid: "#94a3b8",
+      enter: "#34d399",
+      leave: "#f87171",
+      voxel: "#60a5fa",
     },
     page: {
       bg: "#0b1120",
@@ -127,6 +136,10 @@ export const THEMES: Readonly<Record<ThemeName, ThemeColors>> = {
       fanU: "#0033cc",
       fanV: "#00663d",
       fanSum: "#7a4b00",
+      solid: "#333333",
+      enter: "#00663d",
+      leave: "#b00000",
+      voxel: "#0033cc",
     },
     page: {
       bg: "#ffffff",

@@ -3,10 +3,13 @@
 // (#…&mode=distance&step=3&present=1) and are validated here, once.
 import { HANDLE_NAMES, type HandleName } from "./scene";
 
-export const MODES = ["ray", "distance", "fan"] as const;
+export const MODES = ["ray", "distance", "fan", "solid"] as const;
 export type Mode = (typeof MODES)[number];
 export const THEMES = ["light", "dark"] as const;
 export type Theme = (typeof THEMES)[number];
+/** The solid's mesh (mode=solid): a built-in one, or "file" for the user's own STL. */
+export const MESHES = ["cube", "bunny", "torus", "lprism", "file"] as const;
+export type MeshName = (typeof MESHES)[number];
 
 /** The page's panels by their data-panel name (web/index.html), for panels=… in the hash. */
 export const PANEL_NAMES = [
@@ -21,6 +24,7 @@ export const PANEL_NAMES = [
   "solution",
   "equation",
   "coordinates",
+  "solid",
 ] as const;
 /** What embed mode shows when panels=… is not given: the results only. */
 export const EMBED_DEFAULT_PANELS = ["verdict", "solution"] as const;
@@ -32,7 +36,7 @@ export const NO_PARENT = "none";
 export const MAX_RAYS = 100_000;
 
 export interface Settings {
-  /** ray: one ray P + αr; distance: point-to-triangle distance (r = n̂); fan: many rays from P. */
+  /** ray: one ray P + αr; distance: point-to-triangle distance (r = n̂); fan: many rays from P; solid: a ray through a mesh. */
   mode: Mode;
   /** The walkthrough step shown (0-based), or null when the walkthrough is closed. */
   step: number | null;
@@ -52,6 +56,8 @@ export interface Settings {
   rays: number;
   /** A theme chosen by the user, or null to follow prefers-color-scheme. */
   theme: Theme | null;
+  /** The mesh of solid mode; "file" means the user's own STL (which no link can carry). */
+  mesh: MeshName;
 }
 
 export const DEFAULT_SETTINGS: Settings = {
@@ -65,6 +71,7 @@ export const DEFAULT_SETTINGS: Settings = {
   preset: null,
   rays: 1000,
   theme: null,
+  mesh: "cube",
 };
 
 export const SETTING_KEYS = Object.keys(DEFAULT_SETTINGS) as (keyof Settings)[];
@@ -124,6 +131,7 @@ const PARSERS: { [K in keyof Settings]: Parser<K> } = {
   preset: (raw) => (/^[a-z0-9-]{1,40}$/.test(raw) ? ok(raw) : fail("is not a case name")),
   rays: integer(1, MAX_RAYS),
   theme: oneOf(THEMES),
+  mesh: oneOf(MESHES),
 };
 
 /** Reads the settings from the hash's parameters; every unusable value is named in `problems`. */

@@ -6,6 +6,7 @@ import type { FanResult } from "./fan";
 import type { EngineState, Result } from "./result";
 import type { HandleName, Scene } from "./scene";
 import type { Settings } from "./settings";
+import type { SolidState } from "./solid";
 
 export interface Store {
   readonly scene: ReadonlySignal<Scene>;
@@ -26,4 +27,6 @@ export interface Store {
   readonly fan: ReadonlySignal<FanResult | null>;
   /** Whether `fan` answers the scene and the ray count on screen. */
   readonly fanCurrent: ReadonlySignal<boolean>;
+  /** Solid mode: the mesh Python holds, the ray's crossings with it, its voxels. */
+  readonly solid: ReadonlySignal<SolidState>;
 }

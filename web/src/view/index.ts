@@ -23,6 +23,7 @@ import { applyLook, type ViewLook } from "./theme";
 import type { ReadonlySignal } from "@preact/signals-core";
 import { FanView } from "./fan";
 import { mountFanLegend } from "./fan-legend";
+import { SolidView } from "./solid";
 
 export interface ViewHandle {
   /** A handle's centre in viewport CSS pixels (clientX/clientY space), null if behind the camera. */
@@ -40,6 +41,8 @@ export interface ViewHandle {
   capture(): { canvas: HTMLCanvasElement; root: HTMLElement };
   /** How finely this machine draws (software renderers draw coarser while something moves). */
   readonly quality: Quality;
+  /** Solid mode: how many voxels are drawn (one InstancedMesh). */
+  voxelCount(): number;
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
   drawnColor(name: string): string | null;
   dispose(): void;
@@ -72,6 +75,8 @@ export function mountView(
   stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
   stage.scene.add(distance.group);
+  const solid = new SolidView();
+  stage.scene.add(solid.group);
   const answerShown = signal(true);
 
   const removeLayout = stage.onLayout((s) => {
@@ -80,12 +85,14 @@ export function mountView(
     normal.layout(s);
     crossing.layout(s);
     handles.layout(s);
+    solid.layout(s);
   });
 
   const theme = options.look;
   const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek(), [fan])) : () => {};
 
   const hovered = signal<HandleName | null>(null);
+  let framedMesh: unknown = null;
   const disposers = [
     effect(() => {
       const scene = store.scene.value;
@@ -102,7 +109,8 @@ export function mountView(
       distance.update(store.result.value, distanceMode && answerShown.value);
       ray.showDirection(!distanceMode);
       handles.setShown("r", !distanceMode);
-      if (distanceMode || !answerShown.value) crossing.group.visible = false;
+      const solidMode = store.settings.value.mode === "solid";
+      if (distanceMode || solidMode || !answerShown.value) crossing.group.visible = false;
       stage.requestRender();
     }),
     effect(() => {
@@ -110,6 +118,29 @@ export function mountView(
       stage.requestRender();
     }),
     mountFanLegend(stage.root, store, actions),
+    // Solid mode: the mesh replaces the triangle; P and r stay draggable.
+    effect(() => {
+      const solidMode = store.settings.value.mode === "solid";
+      const { mesh, crossings: answer, voxels, naive } = store.solid.value;
+      solid.group.visible = solidMode;
+      for (const group of [triangle.group, normal.group]) group.visible = !solidMode;
+      for (const name of ["v1", "v2", "v3"] as const) handles.setShown(name, !solidMode);
+      solid.setMesh(mesh);
+      solid.setCrossings(solidMode ? answer : null, naive);
+      solid.setVoxels(voxels);
+      stage.requestRender();
+    }),
+    // A new mesh is framed whole, with P.
+    effect(() => {
+      const mesh = store.solid.value.mesh;
+      if (store.settings.value.mode !== "solid" || !mesh || mesh === framedMesh) return;
+      framedMesh = mesh;
+      const [lo, hi] = mesh.bounds;
+      const { center, radius } = boundingSphere([lo, hi, store.scene.peek().P]);
+      const distance = fitDistance(radius, stage.camera.fov, stage.camera.aspect, 1.1);
+      const dir = new Vector3(...VIEW_FROM).normalize();
+      setCamera([center[0] + dir.x * distance, center[1] + dir.y * distance, center[2] + dir.z * distance], center);
+    }),
     effect(() => stage.setMoving(store.dragging.value !== null)),
     effect(() => {
       const active = store.dragging.value ?? hovered.value;
@@ -168,6 +199,7 @@ export function mountView(
     setFocus(names) {
       stage.root.dataset.focus = names.join(" ");
     },
+    voxelCount: () => solid.voxelCount,
     showAnswer(visible) {
       answerShown.value = visible;
     },
@@ -188,6 +220,7 @@ export function mountView(
       removeLayout();
       removeHint();
       fan.dispose();
+      solid.dispose();
       stage.dispose();
     },
   };

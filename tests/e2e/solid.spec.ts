@@ -1,0 +1,160 @@
+// Solid mode (mode=solid): a ray through a mesh, every crossing from raytri.mesh_web in α order
+// with the parity verdict; the user's own STL by picker and by drop; a bad file; voxels; the
+// shared edge counted twice by the naive inclusive test.
+import { expect, test, type Page } from "./test";
+import { openApp, pageErrors } from "./app";
+
+test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
+
+/** A closed tetrahedron (0,0,0) (4,0,0) (0,4,0) (0,0,4) as ASCII STL, outward normals. */
+function tetraStl(name = "tetra"): string {
+  const v = [
+    [0, 0, 0],
+    [4, 0, 0],
+    [0, 4, 0],
+    [0, 0, 4],
+  ];
+  const faces = [
+    [0, 2, 1],
+    [0, 1, 3],
+    [0, 3, 2],
+    [1, 2, 3],
+  ];
+  const facets = faces
+    .map(
+      (f) =>
+        `facet normal 0 0 0\n  outer loop\n${f.map((i) => `    vertex ${v[i]!.join(" ")}\n`).join("")}  endloop\nendfacet\n`,
+    )
+    .join("");
+  return `solid ${name}\n${facets}endsolid ${name}\n`;
+}
+
+type Hooks = {
+  __raytri: {
+    store: { solid: { value: { mesh: { name: string; indices: Uint32Array } | null; voxels: unknown } } };
+    view: { voxelCount(): number };
+  };
+};
+
+const meshFaces = (page: Page) =>
+  page.evaluate(() => {
+    const mesh = (window as unknown as Hooks).__raytri.store.solid.value.mesh;
+    return mesh ? { name: mesh.name, faces: mesh.indices.length / 3 } : null;
+  });
+
+const parity = (page: Page) => page.getByTestId("solid-parity");
+
+test("solid mode from a link: the crossings panel, its count and parity as Python says", async ({ page }) => {
+  await openApp(page, "#P=1,1,1&r=0.1,0.2,1&mode=solid&mesh=cube");
+  const panel = page.getByTestId("solid");
+  await expect(panel).toBeVisible();
+  await expect(page.getByTestId("mode-solid")).toHaveAttribute("aria-pressed", "true");
+  // P inside the cube [0, 2]³: one crossing ahead (odd), one behind.
+  await expect(parity(page)).toHaveText("P is inside: 1 crossing ahead (odd)");
+  await expect(parity(page)).toHaveAttribute("data-python", "true");
+  const rows = page.getByTestId("solid-crossings").locator("tbody tr");
+  await expect(rows).toHaveCount(2);
+  await expect(rows.nth(0)).toContainText("in (behind P)");
+  await expect(rows.nth(1)).toContainText("out");
+  // A row shows its triangle's own system.
+  await rows.nth(1).click();
+  await expect(page.getByTestId("solid-triangle")).toContainText("triangle 46");
+  await expect(page.getByTestId("solid-triangle")).toContainText("v1 = ");
+  // P outside: even.
+  await page.evaluate(() =>
+    (
+      window as unknown as { __raytri: { actions: { setHandle(n: string, v: number[]): void } } }
+    ).__raytri.actions.setHandle("P", [1, 1, -1]),
+  );
+  await expect(parity(page)).toHaveText("P is outside: 2 crossings ahead (even)");
+  expect(await meshFaces(page)).toEqual({ name: "cube", faces: 48 });
+});
+
+test("the mesh switch loads the bunny; mesh=bunny is in the link", async ({ page }) => {
+  await openApp(page, "#P=0,0.1,0&r=0,1,0&mode=solid");
+  await expect(parity(page)).toContainText("P is");
+  await page.getByTestId("solid-mesh").selectOption("bunny");
+  await expect.poll(() => meshFaces(page), { timeout: 60_000 }).toMatchObject({ name: "bunny" });
+  await expect(page).toHaveURL(/mesh=bunny/);
+  await expect(parity(page)).toContainText(/crossings? ahead/);
+});
+
+test("your own STL by the file picker and by drop; a bad file is refused and the mesh stays", async ({ page }) => {
+  await openApp(page, "#P=0.5,0.5,0.5&r=0.1,0.2,1&mode=solid");
+  await expect(parity(page)).toContainText("P is inside");
+  await page.getByTestId("solid-file").setInputFiles({
+    name: "tetra.stl",
+    mimeType: "model/stl",
+    buffer: Buffer.from(tetraStl()),
+  });
+  await expect.poll(() => meshFaces(page)).toEqual({ name: "file", faces: 4 });
+  await expect(page).toHaveURL(/mesh=file/);
+  await expect(page.getByTestId("solid-own")).toContainText("cannot be in a link");
+  await expect(parity(page)).toHaveText("P is inside: 1 crossing ahead (odd)");
+
+  // A bad file: Python's ValueError is named, the tetrahedron stays.
+  await page.getByTestId("solid-file").setInputFiles({
+    name: "broken.stl",
+    mimeType: "model/stl",
+    buffer: Buffer.from("solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0\n"),
+  });
+  await expect(page.getByTestId("solid-error")).toContainText("“broken.stl” could not be read");
+  await expect(page.getByTestId("solid-error")).toContainText("The mesh on screen stays");
+  expect(await meshFaces(page)).toEqual({ name: "file", faces: 4 });
+
+  // Back to the cube, then drop the file on the view.
+  await page.getByTestId("solid-mesh").selectOption("cube");
+  await expect.poll(() => meshFaces(page)).toEqual({ name: "cube", faces: 48 });
+  const text = tetraStl("dropped");
+  const transfer = await page.evaluateHandle((stl) => {
+    const data = new DataTransfer();
+    data.items.add(new File([stl], "dropped.stl", { type: "model/stl" }));
+    return data;
+  }, text);
+  await page.locator("#stage").dispatchEvent("dragover", { dataTransfer: transfer });
+  await page.locator("#stage").dispatchEvent("drop", { dataTransfer: transfer });
+  await expect.poll(() => meshFaces(page)).toEqual({ name: "file", faces: 4 });
+  await expect(page.getByTestId("solid-status")).toContainText("dropped.stl");
+});
+
+test("voxelize: instances drawn and Python's time shown", async ({ page }) => {
+  await openApp(page, "#mode=solid&mesh=torus");
+  await expect.poll(() => meshFaces(page)).toMatchObject({ name: "torus" });
+  await page.getByText("Voxelize", { exact: true }).first().click(); // opens the details
+  await page.getByTestId("voxel-n").fill("24");
+  await page.getByTestId("voxelize").click();
+  await expect(page.getByTestId("voxel-status")).toContainText(/24³ grid: [\d,]+ cells inside; Python took [\d.]+ ms/, {
+    timeout: 60_000,
+  });
+  const count = await page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
+  expect(count).toBeGreaterThan(0);
+  const status = await page.getByTestId("voxel-status").textContent();
+  expect(status).toContain(`${count.toLocaleString("en-US")} cells inside`);
+  expect(Number(await page.getByTestId("voxel-status").getAttribute("data-ms"))).toBeGreaterThan(0);
+});
+
+test("a ray through a shared edge: the naive inclusive test counts it twice", async ({ page }) => {
+  await openApp(page, "#mode=solid");
+  await page.getByText("A ray through a shared edge").click();
+  await page.getByTestId("solid-edge-case").click();
+  await expect(parity(page)).toHaveText("P is inside: 1 crossing ahead (odd)");
+  await expect(page.getByTestId("solid-crossings").locator("tbody tr")).toHaveCount(4);
+  await page.getByTestId("solid-naive").check();
+  await expect(parity(page)).toHaveText("P is outside: 2 crossings ahead (even) — wrong!");
+  await expect(page.getByTestId("solid-rule")).toContainText("exactly one of its triangles");
+  await page.getByTestId("solid-naive").uncheck();
+  await expect(parity(page)).toHaveAttribute("data-count", "1");
+});
+
+for (const [width, height] of [
+  [1280, 800],
+  [390, 844],
+] as const) {
+  test(`screenshot of solid mode at ${width}×${height}`, async ({ page }) => {
+    await page.setViewportSize({ width, height });
+    await openApp(page, "#P=1,1,1&r=0.1,0.2,1&mode=solid");
+    await expect(parity(page)).toContainText("P is inside");
+    await page.waitForTimeout(500);
+    await page.screenshot({ path: `test-results/solid-${width}x${height}.png`, fullPage: width < 500 });
+  });
+}
