@@ -1,0 +1,127 @@
+// Solid mode's pure parts: the framed answers of raytri.mesh_web (voxels, mesh), the parity text,
+// and the mesh setting's action.
+import { describe, expect, it } from "vitest";
+import { createApp } from "../../web/src/state/actions";
+import { DEFAULT_SCENE } from "../../web/src/state/scene";
+import { DEFAULT_SETTINGS } from "../../web/src/state/settings";
+import {
+  decodeFrame,
+  decodeMesh,
+  decodeVoxels,
+  filledCells,
+  parityText,
+  voxelFilled,
+  type CrossingsAnswer,
+} from "../../web/src/state/solid";
+
+/** A frame as mesh_web._frame writes it: uint32 LE header length, JSON header, payload. */
+function frame(header: unknown, payload: Uint8Array = new Uint8Array()): ArrayBuffer {
+  const text = new TextEncoder().encode(JSON.stringify(header));
+  const out = new Uint8Array(4 + text.length + payload.length);
+  new DataView(out.buffer).setUint32(0, text.length, true);
+  out.set(text, 4);
+  out.set(payload, 4 + text.length);
+  return out.buffer;
+}
+
+describe("voxel frames", () => {
+  // A 2×2×3 grid (12 cells, 2 bytes) with cells (0,0,0), (0,1,2) and (1,1,1) filled:
+  // bits 0, (0·2+1)·3+2 = 5 and (1·2+1)·3+1 = 10, most significant bit first (numpy.packbits).
+  const bits = new Uint8Array([0b1000_0100, 0b0010_0000]);
+  const header = {
+    ok: true,
+    shape: [2, 2, 3],
+    bounds: [
+      [0, 0, 0],
+      [1, 1, 1],
+    ],
+    filled: 3,
+    seconds: 0.012,
+    bytes: 2,
+  };
+
+  it("decodes numpy.packbits in C order", () => {
+    const grid = decodeVoxels(frame(header, bits));
+    expect(grid.shape).toEqual([2, 2, 3]);
+    expect(grid.filled).toBe(3);
+    expect(grid.seconds).toBe(0.012);
+    expect(filledCells(grid)).toEqual([
+      [0, 0, 0],
+      [0, 1, 2],
+      [1, 1, 1],
+    ]);
+    expect(voxelFilled(grid, 0, 1, 2)).toBe(true);
+    expect(voxelFilled(grid, 1, 1, 2)).toBe(false);
+  });
+
+  it("throws Python's message on failure, and on a damaged frame", () => {
+    expect(() => decodeVoxels(frame({ ok: false, error: "shape must be 3 integers" }))).toThrow(
+      "shape must be 3 integers",
+    );
+    expect(() => decodeVoxels(frame(header, bits.slice(0, 1)))).toThrow("wrong size");
+    expect(() => decodeFrame(new Uint8Array([1, 0]).buffer)).toThrow("shorter");
+    expect(() => decodeFrame(new Uint8Array([200, 0, 0, 0, 123]).buffer)).toThrow("past its end");
+  });
+
+  it("decodes a mesh frame: float32 positions, then uint32 indices (at an unaligned offset)", () => {
+    const positions = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+    const indices = new Uint32Array([0, 1, 2]);
+    const payload = new Uint8Array(48);
+    payload.set(new Uint8Array(positions.buffer), 0);
+    payload.set(new Uint8Array(indices.buffer), 36);
+    const mesh = decodeMesh(frame({ ok: true, vertices: 3, faces: 1 }, payload));
+    expect(Array.from(mesh.positions)).toEqual(Array.from(positions));
+    expect(Array.from(mesh.indices)).toEqual([0, 1, 2]);
+  });
+});
+
+describe("parity text", () => {
+  const answer = (count: number, naive: number, inside: boolean): CrossingsAnswer => ({
+    P: [0, 0, 0],
+    r: [0, 0, 1],
+    count,
+    naive_count: naive,
+    inside,
+    on_surface: false,
+    crossings: [],
+    seconds: 0,
+  });
+  it("says inside for odd and outside for even, and what the naive count would say", () => {
+    expect(parityText(answer(3, 3, true), false)).toBe("P is inside: 3 crossings ahead (odd)");
+    expect(parityText(answer(1, 2, true), false)).toBe("P is inside: 1 crossing ahead (odd)");
+    expect(parityText(answer(1, 2, true), true)).toBe("P is outside: 2 crossings ahead (even)");
+    expect(parityText(answer(0, 0, false), false)).toBe("P is outside: 0 crossings ahead (even)");
+  });
+});
+
+describe("the mesh action", () => {
+  it("sets mesh= and refuses unknown names with a notice", () => {
+    const { store, actions } = createApp({ scene: DEFAULT_SCENE, settings: DEFAULT_SETTINGS, problems: [] });
+    expect(actions.setMesh("bunny")).toEqual({ ok: true });
+    expect(store.settings.value.mesh).toBe("bunny");
+    expect(actions.setMesh("teapot").ok).toBe(false);
+    expect(store.settings.value.mesh).toBe("bunny");
+    expect(store.notices.value.at(-1)).toContain("The mesh must be one of");
+  });
+
+  it("a user's file sets mesh=file and clears the old crossings and voxels", () => {
+    const { store, actions } = createApp({ scene: DEFAULT_SCENE, settings: DEFAULT_SETTINGS, problems: [] });
+    actions.receiveCrossings({} as CrossingsAnswer);
+    actions.receiveMesh({
+      name: "file",
+      file: "part.stl",
+      positions: new Float32Array(9),
+      indices: new Uint32Array([0, 1, 2]),
+      closed: false,
+      bounds: [
+        [0, 0, 0],
+        [1, 1, 1],
+      ],
+    });
+    expect(store.settings.value.mesh).toBe("file");
+    expect(store.solid.value.crossings).toBeNull();
+    actions.meshFailed("bad file");
+    expect(store.solid.value.mesh?.file).toBe("part.stl");
+    expect(store.solid.value.error).toBe("bad file");
+  });
+});
