@@ -154,3 +154,24 @@ describe("drags", () => {
     expect(a.store.settings.value.rays).toBe(500);
   });
 });
+
+describe("scene arrivals (the view frames on them)", () => {
+  it("count cases, typed handles, links, exercises and the page's scenes, not drags or keys", () => {
+    const a = app();
+    const n = () => a.store.sceneArrivals.value;
+    a.actions.setHandle("P", [0.1, 0.2, 1]);
+    expect(n()).toBe(0);
+    a.actions.openCase(CASES[0]!);
+    expect(n()).toBe(1);
+    a.actions.typeHandle("P", [0.3, 0.2, 1]);
+    expect(n()).toBe(2);
+    a.actions.setScene({ P: [0.3, 0.3, 1] }, "page");
+    expect(n()).toBe(3);
+    a.actions.applyLink(parseHash("#P=0.2,0.2,2"));
+    expect(n()).toBe(4);
+    a.actions.dealExercise(DEFAULT_SCENE);
+    expect(n()).toBe(5);
+    a.actions.typeHandle("P", [0, 0, 0, 0]);
+    expect(n()).toBe(5);
+  });
+});

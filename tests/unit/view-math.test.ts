@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
 import {
+  frameBox,
   boundingSphere,
   closestOnLineToRay,
   cross,
@@ -67,5 +68,15 @@ describe("snapping a drag", () => {
   it("moving the tip gives the direction r, rounded, not the tip", () => {
     expect(draggedValue(DEFAULT_SCENE, "r", [0.7, 0.6, 0.5], 0.001)).toEqual([0.2, 0.1, -1]);
     expect(draggedValue(DEFAULT_SCENE, "r", [0.5001, 0.5, 1.5], 0.001)).toEqual([0, 0, 0]); // refused by the actions
+  });
+});
+
+describe("frameBox", () => {
+  it("leaves the bottom band out and raises the centre by half of it", () => {
+    const box = frameBox(800, 40, 20, 60);
+    expect(box.safeHeight).toBe(720);
+    expect(box.raise).toBe(20);
+    expect(box.fovDeg).toBeLessThan(40);
+    expect(Math.tan((box.fovDeg * Math.PI) / 360) / Math.tan((40 * Math.PI) / 360)).toBeCloseTo(720 / 800, 12);
   });
 });

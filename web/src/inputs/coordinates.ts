@@ -68,7 +68,7 @@ export function mountCoordinates(container: HTMLElement, store: Store, actions: 
         const next = [...current];
         next[i] = numberFromText(input.value);
         // The actions check the number and the lock, once, as for every other input.
-        const outcome = actions.setHandle(name, next, "user", false);
+        const outcome = actions.typeHandle(name, next);
         if (outcome.ok) {
           input.removeAttribute("aria-invalid");
           showError("");

@@ -34,6 +34,8 @@ export interface Actions {
   setHandle(name: HandleName, value: unknown, source?: Source, say?: boolean): Outcome;
   /** Sets some or all handles at once: typed coordinates, the embedding page, a link. */
   setScene(patch: unknown, source?: Source): Outcome;
+  /** One typed coordinate (or a whole typed handle): like setHandle, and the view frames it. */
+  typeHandle(name: HandleName, value: unknown): Outcome;
   swapV2V3(): Outcome;
   openCase(c: CaseScene): Outcome;
   /** A new hidden scene for the exercise (ray mode, walkthrough closed). */
@@ -93,6 +95,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
   const dragging = signal<HandleName | null>(null);
   const fan = signal<FanResult | null>(null);
   const late = signal(false);
+  const sceneArrivals = signal(0);
   const current = computed(() => result.value !== null && sameScene(result.value.scene, scene.value));
   const fanCurrent = computed(
     () => fan.value !== null && sameScene(fan.value.scene, scene.value) && fan.value.count === settings.value.rays,
@@ -127,24 +130,31 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     if (!sameScene(next, before)) scene.value = next;
     return { ok: true };
   }
+  // A scene from outside a drag (a case, typing, a link, the page): the view frames it.
+  const arrived = (outcome: Outcome): Outcome => {
+    if (outcome.ok) sceneArrivals.value = sceneArrivals.peek() + 1;
+    return outcome;
+  };
 
   const actions: Actions = {
     setHandle: (name, value, source = "user", say) => apply({ [name]: value }, source, `moving ${name}`, say),
-    setScene: (patch, source = "user") => apply(patch, source, source === "page" ? "the page's scene" : "the scene"),
+    setScene: (patch, source = "user") =>
+      arrived(apply(patch, source, source === "page" ? "the page's scene" : "the scene")),
+    typeHandle: (name, value) => arrived(apply({ [name]: value }, "user", `moving ${name}`, false)),
     swapV2V3() {
       const s = scene.peek();
       return apply({ v2: s.v3, v3: s.v2 }, "user", "swapping v2 and v3");
     },
     openCase(c) {
       return batch(() => {
-        const outcome = apply(c.scene, "user", `the case “${c.title}”`);
+        const outcome = arrived(apply(c.scene, "user", `the case “${c.title}”`));
         if (outcome.ok) writeSettings({ ...settings.peek(), mode: c.mode, preset: c.name, step: null });
         return outcome;
       });
     },
     dealExercise(next) {
       return batch(() => {
-        const outcome = apply(next, "user", "a new exercise scene");
+        const outcome = arrived(apply(next, "user", "a new exercise scene"));
         if (outcome.ok) writeSettings({ ...settings.peek(), mode: "ray", step: null, preset: null });
         return outcome;
       });
@@ -152,7 +162,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     applyLink(parsed) {
       batch(() => {
         notices.value = parsed.problems.slice(0, MAX_NOTICES);
-        apply(parsed.scene, "link", "the link's scene");
+        arrived(apply(parsed.scene, "link", "the link's scene"));
         // What the embedding page chose at start (locks, the parent's origin, embed) stays.
         const { lock, origin, embed } = settings.peek();
         writeSettings(withStep({ ...parsed.settings, lock, origin, embed }, parsed.settings.step));
@@ -213,7 +223,19 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     }
   });
 
-  const store: Store = { scene, settings, result, engine, current, late, notices, dragging, fan, fanCurrent };
+  const store: Store = {
+    scene,
+    settings,
+    result,
+    engine,
+    current,
+    late,
+    notices,
+    dragging,
+    fan,
+    fanCurrent,
+    sceneArrivals,
+  };
   return {
     store,
     actions,

@@ -26,4 +26,9 @@ export interface Store {
   readonly fan: ReadonlySignal<FanResult | null>;
   /** Whether `fan` answers the scene and the ray count on screen. */
   readonly fanCurrent: ReadonlySignal<boolean>;
+  /**
+   * Counts scenes that arrived from outside a drag (a case, a typed coordinate, a link, the
+   * exercise, the embedding page); drags and arrow keys leave it. The view frames on each.
+   */
+  readonly sceneArrivals: ReadonlySignal<number>;
 }

@@ -12,7 +12,7 @@ import { createGrid } from "./grid";
 import { DragGuide } from "./guide";
 import { HandlesView } from "./handles";
 import { createHint } from "./hint";
-import { boundingSphere, draggedValue, fitDistance } from "./math";
+import { boundingSphere, draggedValue, fitDistance, frameBox, sub } from "./math";
 import { NormalView } from "./normal";
 import { RayView } from "./ray";
 import type { Quality } from "./quality";
@@ -47,6 +47,7 @@ export interface ViewHandle {
 
 /** The 3/4 view from above, in front and to the right, used at start and by "Reset view". */
 const VIEW_FROM: Vec3 = [1, -1.9, 0.95];
+const FRAME_TWEEN_MS = 450;
 
 export interface ViewOptions {
   /** The theme's colours and presenter mode's thicker lines (default: light, scale 1). */
@@ -135,12 +136,51 @@ export function mountView(
     onHover: (name) => (hovered.value = name),
   });
 
-  function frame(scene: Scene): void {
-    const { center, radius } = boundingSphere(HANDLE_NAMES.map((name) => handlePosition(scene, name)));
-    const distance = fitDistance(radius, stage.camera.fov, stage.camera.aspect, 1.05);
+  /** Where the camera should be to frame the handles (and `extra`, e.g. the crossing). */
+  function framing(scene: Scene, extra: readonly Vec3[] = []): { position: Vec3; target: Vec3 } {
+    const points = HANDLE_NAMES.map((name) => handlePosition(scene, name));
+    const { center, radius } = boundingSphere([...points, ...extra]);
+    const { width, height } = stage.size;
+    const reset = stage.root.querySelector<HTMLElement>(".rt-reset-view");
+    // Keep the sphere above the bottom band the hint and "Reset view" cover, with a margin.
+    const band = Math.min(height * 0.3, (reset?.offsetHeight ?? 28) + 16);
+    const edge = Math.min(24, width * 0.05);
+    const safe = frameBox(height, stage.camera.fov, edge, band);
+    const distance = fitDistance(radius, safe.fovDeg, (width - 2 * edge) / safe.safeHeight, 1.12);
     const dir = new Vector3(...VIEW_FROM).normalize();
-    setCamera([center[0] + dir.x * distance, center[1] + dir.y * distance, center[2] + dir.z * distance], center);
+    // The sphere's centre drawn at the safe box's centre: shift the target down along the camera's up.
+    const up = new Vector3(0, 0, 1).addScaledVector(dir, -dir.z).normalize();
+    const shift = (safe.raise * 2 * distance * Math.tan((stage.camera.fov * Math.PI) / 360)) / Math.max(height, 1);
+    const target: Vec3 = [center[0] - up.x * shift, center[1] - up.y * shift, center[2] - up.z * shift];
+    return {
+      position: [target[0] + dir.x * distance, target[1] + dir.y * distance, target[2] + dir.z * distance],
+      target,
+    };
   }
+
+  let tween = 0;
+  function moveCamera(to: { position: Vec3; target: Vec3 }, animate: boolean): void {
+    if (tween) cancelAnimationFrame(tween);
+    tween = 0;
+    const reduce = window.matchMedia?.("(prefers-reduced-motion: reduce)").matches;
+    if (!animate || reduce) return setCamera(to.position, to.target);
+    const from = { position: stage.camera.position.toArray() as Vec3, target: stage.controls.target.toArray() as Vec3 };
+    const t0 = performance.now();
+    const mix = (a: Vec3, b: Vec3, k: number): Vec3 => [
+      a[0] + (b[0] - a[0]) * k,
+      a[1] + (b[1] - a[1]) * k,
+      a[2] + (b[2] - a[2]) * k,
+    ];
+    const step = (now: number) => {
+      const t = Math.min(1, (now - t0) / FRAME_TWEEN_MS);
+      const k = t < 0.5 ? 2 * t * t : 1 - (-2 * t + 2) ** 2 / 2;
+      setCamera(mix(from.position, to.position, k), mix(from.target, to.target, k));
+      tween = t < 1 ? requestAnimationFrame(step) : 0;
+    };
+    tween = requestAnimationFrame(step);
+  }
+
+  const frame = (scene: Scene, animate = false) => moveCamera(framing(scene), animate);
 
   function setCamera(position: Vec3, target: Vec3): void {
     stage.camera.position.set(...position);
@@ -149,8 +189,34 @@ export function mountView(
     stage.requestRender();
   }
 
+  const removeHint = createHint(stage.root, () => frame(store.scene.peek(), true));
   frame(store.scene.peek());
-  const removeHint = createHint(stage.root, () => frame(store.scene.peek()));
+
+  // A scene from outside a drag is framed; once Python's answer for it is in, the crossing too
+  // when it lies near (a crossing far out along a nearly parallel ray would shrink the rest).
+  let awaitingCrossing: Scene | null = null;
+  let arrivals = store.sceneArrivals.peek();
+  disposers.push(
+    effect(() => {
+      const n = store.sceneArrivals.value;
+      if (n === arrivals) return;
+      arrivals = n;
+      const scene = store.scene.peek();
+      awaitingCrossing = scene;
+      frame(scene, true);
+    }),
+    effect(() => {
+      const result = store.result.value;
+      if (!awaitingCrossing || !store.current.value || !result?.ok) return;
+      const scene = awaitingCrossing;
+      awaitingCrossing = null;
+      const point = result.intersect.point;
+      if (!point || !answerShown.peek() || store.settings.peek().mode !== "ray") return;
+      const around = boundingSphere(HANDLE_NAMES.map((name) => handlePosition(scene, name)));
+      const far = Math.hypot(...sub(point, around.center));
+      if (far > around.radius && far < 3 * around.radius) moveCamera(framing(scene, [point]), true);
+    }),
+  );
   const look = new Vector3();
 
   return {
@@ -182,6 +248,7 @@ export function mountView(
       return { canvas: stage.canvas, root: stage.root };
     },
     dispose() {
+      if (tween) cancelAnimationFrame(tween);
       removeLook();
       detachDrag();
       for (const dispose of disposers) dispose();

@@ -42,6 +42,25 @@ export function fitDistance(radius: number, fovDeg: number, aspect: number, marg
   return (Math.max(radius, 1e-3) * margin) / Math.sin(half);
 }
 
+/**
+ * The part of a view `height` px tall left to frame in: `edge` px below the top and `band` px
+ * above the bottom (where the hint and "Reset view" sit). Returns its height, the vertical field
+ * of view (degrees) it spans for a camera of `fovDeg`, and how many px its centre lies above the
+ * view's centre.
+ */
+export function frameBox(
+  height: number,
+  fovDeg: number,
+  edge: number,
+  band: number,
+): { safeHeight: number; fovDeg: number; raise: number } {
+  const h = Math.max(1, height);
+  const bottom = Math.max(edge, band);
+  const safeHeight = Math.max(1, h - edge - bottom);
+  const half = Math.atan((Math.tan((fovDeg * Math.PI) / 360) * safeHeight) / h);
+  return { safeHeight, fovDeg: (half * 360) / Math.PI, raise: (bottom - edge) / 2 };
+}
+
 /** Centre and radius of a sphere around points (centre of their bounding box). */
 export function boundingSphere(points: readonly Vec3[]): { center: Vec3; radius: number } {
   if (points.length === 0) return { center: [0, 0, 0], radius: 1 };
