@@ -29,4 +29,9 @@ export interface Store {
   readonly fanCurrent: ReadonlySignal<boolean>;
   /** Solid mode: the mesh Python holds, the ray's crossings with it, its voxels. */
   readonly solid: ReadonlySignal<SolidState>;
+  /**
+   * Counts scenes that arrived from outside a drag (a case, a typed coordinate, a link, the
+   * exercise, the embedding page); drags and arrow keys leave it. The view frames on each.
+   */
+  readonly sceneArrivals: ReadonlySignal<number>;
 }
