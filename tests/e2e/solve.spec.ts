@@ -72,7 +72,17 @@ test("a crossing behind the ray's origin is flagged", async ({ page }) => {
   await settledScene(page);
   const verdict = page.getByTestId("verdict");
   await expect(verdict).toHaveAttribute("data-behind", "true");
+  await expect(verdict).toHaveAttribute("data-value", "inside"); // Python's status, unchanged
+  // What people read: a miss, first and in the miss colour; u, v only as the side note.
+  await expect(verdict.locator(".verdict-line")).toHaveText(/Miss: the triangle is behind P, α < 0/);
+  await expect(verdict).toHaveAttribute("data-tone", "outside");
+  await expect(verdict.locator("li").first()).toContainText(
+    "The line through P would cross inside: u, v pass",
+  );
   await expect(verdict).toContainText(/behind the ray's origin/);
+  // The crossing marker is hollow and faint.
+  const label = page.locator('[data-label="p"]');
+  await expect(label).toHaveAttribute("data-behind", "true");
   expect(((await numbers(page)).alpha as number) < 0).toBe(true);
 });
 

@@ -68,6 +68,26 @@ describe("describeVerdict", () => {
     expect(both.details[0]).toBe("u + v > 1 (u + v = 1.5)");
   });
 
+  it("says a crossing behind P is a miss first, in the miss tone, with u, v as a side note", () => {
+    const v = describeVerdict(answer({ status: "inside", alpha: -1, behind: true }));
+    expect(v).toMatchObject({ status: "inside", tone: "outside", behind: true });
+    expect(v.headline).toBe("Miss: the triangle is behind P, α < 0");
+    expect(v.details[0]).toMatch(/^The line through P would cross inside: u, v pass/);
+    expect(v.details[1]).toBe("The plane is crossed behind the ray's origin P: α = −1.");
+    expect(v.announce).toMatch(/^Miss: the triangle is behind P/);
+  });
+
+  it("gives α = 0 (P on the triangle) its own words", () => {
+    const on = describeVerdict(answer({ status: "inside", alpha: 0, behind: false, tolerance: [1e-15, 1e-15, 1e-15] }));
+    expect(on).toMatchObject({ tone: "inside", headline: "On the triangle: P lies on it, α = 0" });
+    expect(on.details).toContain("α = 0: the ray starts on the triangle, so P itself is the crossing.");
+    const off = describeVerdict(
+      answer({ status: "outside", alpha: 1e-17, u: -1, v: 0.5, tolerance: [1e-15, 1e-15, 1e-15] }),
+    );
+    expect(off).toMatchObject({ tone: "outside", headline: "Outside the triangle" });
+    expect(off.details).toContain("α = 0: P lies on the triangle's plane, outside the triangle.");
+  });
+
   it("explains parallel and degenerate in plain words", () => {
     const none = { alpha: null, u: null, v: null, point: null, point_uv: null };
     const p = describeVerdict(answer({ status: "parallel", ...none }));

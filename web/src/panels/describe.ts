@@ -36,6 +36,8 @@ const BOUNDARY_TEXT: Record<Boundary, string> = {
 
 export const boundaryText = (b: Boundary): string => BOUNDARY_TEXT[b];
 
+const insideNote = (b: Boundary | null): string => (b ? boundaryText(b) : "0 ≤ u ≤ 1, 0 ≤ v ≤ 1, u + v ≤ 1");
+
 const base = { boundary: "" as const, behind: false };
 
 export function describeVerdict(result: Result | null, engine?: EngineState): VerdictView {
@@ -86,7 +88,15 @@ export function describeVerdict(result: Result | null, engine?: EngineState): Ve
 
   const details: string[] = [];
   const spoken: string[] = [];
-  if (x.status === "inside") {
+  // α = 0 within Python's rounding bound: P itself lies on the plane (behind is false then).
+  const tolAlpha = x.tolerance?.[0] ?? 0;
+  const atP = !behind && x.alpha !== null && Math.abs(x.alpha) <= tolAlpha;
+  // A crossing behind P is a miss whatever u and v say: the ray (α ≥ 0) never gets there.
+  const miss = behind || x.status !== "inside";
+  if (x.status === "inside" && behind) {
+    details.push("The line through P would cross inside: u, v pass (" + insideNote(x.boundary) + ").");
+    details.push(`The plane is crossed behind the ray's origin P: α = ${showNumber(x.alpha)}.`);
+  } else if (x.status === "inside") {
     if (x.boundary) {
       details.push(boundaryText(x.boundary));
       spoken.push(x.boundary.startsWith("v") ? `at vertex ${x.boundary}` : `on edge ${x.boundary}`);
@@ -98,15 +108,26 @@ export function describeVerdict(result: Result | null, engine?: EngineState): Ve
     if (failing.length === 0) details.push("(u, v) lies outside the triangle.");
     if (x.boundary) details.push(boundaryText(x.boundary));
   }
-  if (behind) {
+  if (x.status !== "inside" && behind) {
     details.push(`The plane is crossed behind the ray's origin (α < 0): α = ${showNumber(x.alpha)}.`);
     spoken.push("crossed behind the ray's origin");
-  } else if (x.alpha !== null) details.push(`The ray reaches the plane at α = ${showNumber(x.alpha)}.`);
+  } else if (atP) {
+    details.push(
+      x.status === "inside"
+        ? "α = 0: the ray starts on the triangle, so P itself is the crossing."
+        : "α = 0: P lies on the triangle's plane, outside the triangle.",
+    );
+  } else if (x.alpha !== null && !behind) details.push(`The ray reaches the plane at α = ${showNumber(x.alpha)}.`);
 
-  const headline = x.status === "inside" ? "Inside the triangle" : "Outside the triangle";
+  let headline: string;
+  if (x.status === "inside" && behind) {
+    headline = "Miss: the triangle is behind P, α < 0";
+    spoken.push("the line through P would cross inside");
+  } else if (x.status === "inside" && atP) headline = "On the triangle: P lies on it, α = 0";
+  else headline = x.status === "inside" ? "Inside the triangle" : "Outside the triangle";
   return {
     status: x.status,
-    tone: x.status,
+    tone: miss ? "outside" : "inside",
     headline,
     details,
     boundary,

@@ -1,6 +1,7 @@
 // The crossing point p, exactly as Python reported it (result.intersect.point): a ring that
 // always faces the camera, filled when the point is inside the triangle, hollow when it is only
-// on the triangle's plane. Dimmed while Python's answer is late for the scene on screen.
+// on the triangle's plane, hollow and faint when it lies behind P (α < 0: the ray never gets
+// there, only the line through P does). Dimmed while Python's answer is late for the scene on screen.
 import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector3 } from "three";
 import type { Result } from "../state/result";
 import { makeLabel } from "./labels";
@@ -9,6 +10,7 @@ import { themed } from "./theme";
 
 const RING_RADIUS_PX = 11;
 const STALE_OPACITY = 0.45;
+const BEHIND_OPACITY = 0.35;
 
 export class CrossingView {
   readonly group = new Group();
@@ -37,14 +39,17 @@ export class CrossingView {
     this.group.visible = point !== null;
     if (!result?.ok || point === null) return;
     this.point.fromArray(point);
-    this.dot.visible = result.intersect.status === "inside";
-    const opacity = late ? STALE_OPACITY : 1;
+    const behind = result.intersect.behind;
+    this.dot.visible = result.intersect.status === "inside" && !behind;
+    const opacity = (late ? STALE_OPACITY : 1) * (behind ? BEHIND_OPACITY : 1);
+    this.group.userData.behind = behind;
     this.ringMaterial.opacity = opacity;
     this.dotMaterial.opacity = opacity;
-    const stale = String(opacity < 1);
-    if (this.label.element.dataset.stale !== stale) {
+    const stale = String(late);
+    if (this.label.element.dataset.stale !== stale || this.label.element.dataset.behind !== String(behind)) {
       this.label.element.style.opacity = String(opacity);
       this.label.element.dataset.stale = stale;
+      this.label.element.dataset.behind = String(behind);
     }
   }
 
