@@ -23,6 +23,9 @@ for (const { name, P, distance, closest, region } of [
     // The foot of the perpendicular is P moved onto the plane z = 0.
     expect(await value(page, "foot")).toEqual([P[0], P[1], 0]);
     await expect(page.getByTestId("distance")).toBeVisible();
+    // A true minus sign (−), never a hyphen, in what people read.
+    for (const id of ["foot", "foot-uv", "closest"]) await expect(page.getByTestId(id)).not.toContainText("-");
+    if (name === "edge") await expect(page.getByTestId("foot-uv")).toContainText("α = −1");
     await expect(page.getByTestId("verdict")).toBeHidden(); // the ray's verdict is not this question
   });
 }

@@ -112,7 +112,7 @@ test("a focused handle moves with the arrow keys (Shift: larger steps; Alt+↑/�
 });
 
 test("a presentation clicker steps the walkthrough in presenter mode: PageDown/PageUp and →/←", async ({ page }) => {
-  await openApp(page, "#present=1&step=0");
+  await openApp(page, "#present=1&step=1");
   await expect(html(page)).toHaveAttribute("data-present", "");
   const counter = page.getByTestId("step-counter");
   await expect(counter).toBeVisible(); // the lecture itself is not editing chrome
@@ -126,7 +126,7 @@ test("a presentation clicker steps the walkthrough in presenter mode: PageDown/P
   await expect(counter).toContainText("Step 3 of");
   await page.keyboard.press("ArrowLeft");
   await expect(counter).toContainText("Step 2 of");
-  await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/step=1(&|$)/);
+  await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/step=2(&|$)/);
   await expect(html(page)).toHaveAttribute("data-present", "");
   await page.screenshot({ path: test.info().outputPath("present-walkthrough-1920x1080.png") });
 });

@@ -12,7 +12,7 @@ const clipboard = (page: import("./test").Page) => page.evaluate(() => navigator
 const SCENE = { v1: [1, -0.5, 0.25], v2: [3, 0.5, 0], v3: [0.5, 2.5, 0.75], P: [1.2, 0.7, 2.5], r: [0.05, 0.2, -1] };
 
 test("Copy link gives a link that reopens the same scene, mode and step", async ({ page }) => {
-  await openApp(page, hashOf(SCENE as never) + "&mode=distance&step=11"); // a distance step: a step brings its own mode
+  await openApp(page, hashOf(SCENE as never) + "&mode=distance&step=12"); // a distance step: a step brings its own mode
   await page.getByTestId("handle-P").focus();
   await page.keyboard.press("ArrowRight"); // a change made on the page, not in the link
   const scene = await settledScene(page);
@@ -21,7 +21,7 @@ test("Copy link gives a link that reopens the same scene, mode and step", async 
   const link = await clipboard(page);
   expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/#v1=/);
   expect(link).toContain("mode=distance");
-  expect(link).toContain("step=11");
+  expect(link).toContain("step=12");
 
   const other = await page.context().newPage(); // a fresh page of the same context: the hooks are on
   await other.goto(link);

@@ -15,16 +15,16 @@ test("→/← and PageDown/PageUp step the walkthrough and the hash follows", as
   await expect(page.getByTestId("step-title")).toHaveText("Basics of a triangle");
   await page.keyboard.press("ArrowRight");
   await expect(page.getByTestId("step-title")).toHaveText("Edge vectors and the normal");
-  await expect.poll(() => hashStep(page)).toBe("1");
+  await expect.poll(() => hashStep(page)).toBe("2");
   await page.keyboard.press("PageDown");
   await page.keyboard.press("PageDown");
   await expect(counter).toHaveText("Step 4 of 13");
-  await expect.poll(() => hashStep(page)).toBe("3");
+  await expect.poll(() => hashStep(page)).toBe("4");
   await page.keyboard.press("PageUp");
   await expect(counter).toHaveText("Step 3 of 13");
   await page.keyboard.press("ArrowLeft");
   await expect(page.getByTestId("step-title")).toHaveText("Edge vectors and the normal");
-  await expect.poll(() => hashStep(page)).toBe("1");
+  await expect.poll(() => hashStep(page)).toBe("2");
   // The buttons do the same.
   await page.getByTestId("step-next").click();
   await expect(page.getByTestId("step-title")).toHaveText("Barycentric coordinates (u, v)");
@@ -33,7 +33,7 @@ test("→/← and PageDown/PageUp step the walkthrough and the hash follows", as
 });
 
 test("a link to step=N opens that step; the last steps switch to distance mode", async ({ page }) => {
-  await openApp(page, "#step=9");
+  await openApp(page, "#step=10");
   await expect(page.getByTestId("step-title")).toHaveText("The inside test");
   await page.keyboard.press("ArrowRight");
   await expect(page.getByTestId("step-title")).toHaveText("Distance to the triangle, step 1");
@@ -42,8 +42,16 @@ test("a link to step=N opens that step; the last steps switch to distance mode",
   await expect.poll(() => page.evaluate(() => location.hash.includes("mode=distance"))).toBe(false);
 });
 
+test("the link's step number is the one the page shows (step=3 is Step 3 of 13)", async ({ page }) => {
+  await openApp(page, "#step=3");
+  await expect(page.getByTestId("step-counter")).toHaveText("Step 3 of 13");
+  await expect(page.getByTestId("step-title")).toHaveText("Barycentric coordinates (u, v)");
+  await page.keyboard.press("ArrowRight");
+  await expect.poll(() => hashStep(page)).toBe("4");
+});
+
 test("swapping v2 and v3 on the normal step flips n", async ({ page }) => {
-  await openApp(page, "#step=1");
+  await openApp(page, "#step=2");
   await settledScene(page);
   const tex = page.getByTestId("step-tex");
   await expect(tex).toContainText("(0,0,4)".replace(/,/g, ", "));
@@ -53,7 +61,7 @@ test("swapping v2 and v3 on the normal step flips n", async ({ page }) => {
 });
 
 test("on the inside-test step, changing the scene updates u, v and u + v against their bounds", async ({ page }) => {
-  await openApp(page, "#step=9");
+  await openApp(page, "#step=10");
   await settledScene(page);
   const tex = page.getByTestId("step-tex");
   await expect(tex).toContainText("u=0.325");

@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { parseHash, toHash } from "../../web/src/state/hash";
 import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
+import { CASES } from "../../web/src/cases/cases";
 
 const scene: Scene = { v1: [1, 2, 3], v2: [-1.5, 0, 2.5e-3], v3: [0, 0, 1e21], P: [0.1, 0.2, 0.3], r: [0, 0, -1] };
 
@@ -60,5 +61,26 @@ describe("parseHash", () => {
     expect(parsed.unknownKeys).toEqual(["future", "j".repeat(100)]);
     expect(parsed.problems.at(-1)).toMatch(/“future”, “j+…” are not a key of this lab's links; dropped\./);
     expect(toHash(parsed.scene, parsed.settings)).toMatch(/&mode=distance&step=3$/);
+  });
+});
+
+describe("preset=name in the link", () => {
+  it("alone opens that case's scene and mode", () => {
+    const edge = CASES.find((c) => c.name === "edge-hit")!;
+    const parsed = parseHash("#preset=edge-hit");
+    expect(parsed.problems).toEqual([]);
+    expect(parsed.scene).toEqual(edge.scene);
+    expect(parsed.settings).toMatchObject({ preset: "edge-hit", mode: edge.mode });
+    const dist = CASES.find((c) => c.mode === "distance")!;
+    expect(parseHash(`#preset=${dist.name}`).settings.mode).toBe("distance");
+    // The link's own handles still win.
+    expect(parseHash("#preset=edge-hit&P=9,9,9").scene).toEqual({ ...edge.scene, P: [9, 9, 9] });
+  });
+
+  it("says so when no case has that name, and shows the default scene", () => {
+    const parsed = parseHash("#preset=no-such-case");
+    expect(parsed.problems).toEqual(["There is no case named “no-such-case”; showing the default scene."]);
+    expect(parsed.scene).toEqual(DEFAULT_SCENE);
+    expect(parsed.settings.preset).toBeNull();
   });
 });

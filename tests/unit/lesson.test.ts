@@ -33,6 +33,22 @@ describe("walkthrough steps", () => {
     for (const s of STEPS) expect(s.tex(null).length).toBeGreaterThan(5);
   });
 
+  it("write n = e12 × e13 (not unit) and n̂ = n/|n| only in the distance steps", () => {
+    const hat = "\\hat{n}";
+    expect(STEPS[1]!.tex(null)).not.toContain(hat);
+    expect(STEPS[1]!.tex(null)).toContain("\\vec{n}");
+    expect(STEPS[1]!.text).toMatch(/lecture writes n̂ = e12 × e13.*unit normal n̂ = n\/\|n\|.*α is not the distance/);
+    for (const s of STEPS.slice(0, -3)) expect(s.tex(null)).not.toContain(hat);
+    expect(STEPS[10]!.tex(null)).toContain(hat);
+    expect(STEPS[10]!.tex(null)).toContain("\\frac");
+    expect(STEPS[11]!.tex(null)).toContain(`-${"{\\htmlClass{c-n}{\\hat{n}}}"}`);
+  });
+
+  it("say when the inverse exists and what κ means", () => {
+    expect(STEPS[7]!.text).toContain("the ray is not parallel and the triangle is not degenerate");
+    expect(STEPS[7]!.text).toMatch(/κ, the condition number/);
+  });
+
   it("clamp step numbers into the walkthrough", () => {
     expect(clampStep(-3)).toBe(0);
     expect(clampStep(99)).toBe(STEPS.length - 1);

@@ -129,6 +129,10 @@ describe("panels TeX builders", () => {
     expect(tex).toContain(paint("e13", `(${T("0")},\\, ${T("2")},\\, ${T("0")})`));
     expect(tex).toContain(paint("n", `(${T("0")},\\, ${T("0")},\\, ${T("4")})`));
     expect(tex).toContain("\\times");
+    // n is e12 × e13 itself (length 4 here), so not n̂; det = −r · n.
+    expect(tex).toContain(paint("n", "\\vec{n}"));
+    expect(tex).not.toContain("\\hat{n}");
+    expect(texDeterminant(hit)).toContain(`\\cdot ${paint("n", "\\vec{n}")}`);
   });
 
   it("shows the inverse, or that there is none because det = 0", () => {

@@ -26,7 +26,7 @@ describe("settings in the hash", () => {
     expect(problems).toEqual([]);
     expect(settings).toEqual({
       mode: "distance",
-      step: 4,
+      step: 3, // step=4 in the link is "Step 4 of 13", index 3
       present: true,
       embed: true,
       lock: ["v1", "v2", "v3"],
@@ -41,13 +41,14 @@ describe("settings in the hash", () => {
   it("round-trips through the hash, writing only what differs from the defaults", () => {
     const settings: Settings = { ...DEFAULT_SETTINGS, mode: "fan", step: 0, lock: ["P"], rays: 100000 };
     const hash = toHash(DEFAULT_SCENE, settings);
-    expect(hash).toMatch(/&mode=fan&step=0&lock=P&rays=100000$/);
+    expect(hash).toMatch(/&mode=fan&step=1&lock=P&rays=100000$/); // the first step, as shown
     expect(parse(hash).settings).toEqual(settings);
   });
 
   it.each([
     ["mode=walk", "mode “walk” is not one of ray, distance, fan; ignored."],
-    ["step=-1", "step “-1” is not a whole number from 0 to 99; ignored."],
+    ["step=0", "step “0” is not a whole number from 1 to 100; ignored."],
+    ["step=-1", "step “-1” is not a whole number from 1 to 100; ignored."],
     ["step=2.5", "step “2.5” is not a whole number"],
     ["present=yes", "present “yes” is not 1 or 0"],
     ["lock=v1,Q", "lock “v1,Q” is not a list of v1, v2, v3, P, r"],

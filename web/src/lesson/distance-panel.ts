@@ -2,10 +2,10 @@
 // (α, u, v), the closest point of the triangle, the distance and the region that holds it.
 // Every number is Python's closest_point; carries the distance / closest / region test hooks.
 import { effect } from "@preact/signals-core";
-import { formatNumber, formatVec } from "../state/format";
 import type { Region } from "../state/result";
 import type { Store } from "../state/store";
 import { h, mathText, setText } from "../panels/dom";
+import { showNumber, showVec } from "../panels/text";
 import { hookJson, hookNumber, setValue } from "../panels/hooks";
 
 const REGION_TEXT: Record<Region, string> = {
@@ -45,13 +45,13 @@ export function mountDistancePanel(root: HTMLElement, store: Store): () => void 
       }
       return;
     }
-    setText(foot.value, formatVec(c.foot));
+    setText(foot.value, showVec(c.foot));
     setValue(foot.value, hookJson(c.foot));
-    setText(fuv.value, `α = ${formatNumber(c.alpha)}, u = ${formatNumber(c.u)}, v = ${formatNumber(c.v)}`);
+    setText(fuv.value, `α = ${showNumber(c.alpha)}, u = ${showNumber(c.u)}, v = ${showNumber(c.v)}`);
     setValue(fuv.value, hookJson([c.alpha, c.u, c.v] as number[]));
-    setText(closest.value, formatVec(c.closest));
+    setText(closest.value, showVec(c.closest));
     setValue(closest.value, hookJson(c.closest));
-    setText(distance.value, formatNumber(c.distance));
+    setText(distance.value, showNumber(c.distance));
     setValue(distance.value, hookNumber(c.distance));
     region.value.replaceChildren(...mathText(c.region ? REGION_TEXT[c.region] : "—"));
     setValue(region.value, c.region ?? "");

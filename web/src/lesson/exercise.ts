@@ -3,7 +3,7 @@
 // then Python's answer is revealed with the walkthrough step that explains it. A running score.
 import { effect, signal } from "@preact/signals-core";
 import type { Actions } from "../state/actions";
-import { formatNumber } from "../state/format";
+import { showNumber } from "../panels/text";
 import type { Store } from "../state/store";
 import { h, setText } from "../panels/dom";
 import type { ViewHandle } from "../view";
@@ -94,12 +94,12 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
     showScore();
     const lines = [`${right ? "Right" : "Not quite"}: Python says ${SAY[expected]}.`];
     if (x.alpha !== null && x.u !== null && x.v !== null) {
-      lines.push(`α = ${formatNumber(x.alpha)}, u = ${formatNumber(x.u)}, v = ${formatNumber(x.v)}.`);
+      lines.push(`α = ${showNumber(x.alpha)}, u = ${showNumber(x.u)}, v = ${showNumber(x.v)}.`);
       if (harder.checked) {
         const gu = Number(uIn.value);
         const gv = Number(vIn.value);
         const close = Math.abs(gu - x.u) <= UV_TOLERANCE && Math.abs(gv - x.v) <= UV_TOLERANCE;
-        lines.push(`Your (u, v) = (${formatNumber(gu)}, ${formatNumber(gv)}): ${close ? "close" : "off"}.`);
+        lines.push(`Your (u, v) = (${showNumber(gu)}, ${showNumber(gv)}): ${close ? "close" : "off"}.`);
       }
     }
     const step = explainingStep(x);

@@ -70,7 +70,7 @@ export const STEPS: readonly Step[] = [
   },
   {
     title: "Edge vectors and the normal",
-    text: "Define the edge vectors e12 = v2 − v1 and e13 = v3 − v1. From them the surface normal is n = e12 × e13. The order of the vertices sets the direction of n by the right-hand rule: swap two vertices and n flips.",
+    text: "Define the edge vectors e12 = v2 − v1 and e13 = v3 − v1. From them the surface normal is n = e12 × e13. The order of the vertices sets the direction of n by the right-hand rule: swap two vertices and n flips. The lecture writes n̂ = e12 × e13, but that n is not of unit length (|n| is twice the triangle's area); the distance steps need the unit normal n̂ = n/|n|, otherwise α is not the distance.",
     focus: ["e12", "e13", "n"],
     mode: "ray",
     action: "swap",
@@ -127,7 +127,7 @@ export const STEPS: readonly Step[] = [
   },
   {
     title: "Solving with the inverse",
-    text: "Multiply both sides by the inverse of the matrix. It exists only when det ≠ 0, that is when the ray is not parallel to the plane.",
+    text: "Multiply both sides by the inverse of the matrix. The inverse exists only when det ≠ 0: the ray is not parallel and the triangle is not degenerate. κ, the condition number, says how much the rounding of the inputs can grow in α, u, v: near 1 is safe, a huge κ means the ray is nearly parallel.",
     focus: ["r", "e12", "e13"],
     mode: "ray",
     tex: (a) =>
@@ -152,14 +152,14 @@ export const STEPS: readonly Step[] = [
   },
   {
     title: "Distance to the triangle, step 1",
-    text: "Let the ray direction be the normal, r = n̂: the shortest way from P to the plane of the triangle.",
+    text: "Let the ray direction be the unit normal, r = n̂ = n/|n|: the shortest way from P to the plane of the triangle. With |r| = 1, |α| is the distance from P to the plane.",
     focus: ["P", "n"],
     mode: "distance",
     tex: (a) => {
       const n = a?.intersect.normal;
       const len = n ? Math.hypot(...n) : 0;
-      if (!n || !(len > 0)) return `${SYM.r} = ${SYM.n}`;
-      return `${SYM.r} = ${SYM.n} = \\frac{${paint("n", "\\vec{n}")}}{|${paint("n", "\\vec{n}")}|} = ${paint("n", texTuple([n[0] / len, n[1] / len, n[2] / len]))}`;
+      if (!n || !(len > 0)) return `${SYM.r} = ${SYM.nHat} = \\frac{${SYM.n}}{|${SYM.n}|}`;
+      return `${SYM.r} = ${SYM.nHat} = \\frac{${SYM.n}}{|${SYM.n}|} = ${paint("n", texTuple([n[0] / len, n[1] / len, n[2] / len]))}`;
     },
   },
   {
@@ -168,7 +168,7 @@ export const STEPS: readonly Step[] = [
     focus: ["P", "n", "e12", "e13"],
     mode: "distance",
     tex: (a) => {
-      const system = `${UNKNOWNS} = \\begin{bmatrix} -${SYM.n} & ${SYM.e12} & ${SYM.e13} \\end{bmatrix}^{-1} \\begin{bmatrix} ${SYM.P} - ${V(1)} \\end{bmatrix}`;
+      const system = `${UNKNOWNS} = \\begin{bmatrix} -${SYM.nHat} & ${SYM.e12} & ${SYM.e13} \\end{bmatrix}^{-1} \\begin{bmatrix} ${SYM.P} - ${V(1)} \\end{bmatrix}`;
       const c = a?.closest;
       if (!c || c.alpha === null || c.u === null || c.v === null || !c.foot) return system;
       return `\\begin{gathered} ${system} = ${texColumn([c.alpha, c.u, c.v])} \\\\ \\text{foot} = ${paint("n", texTuple(c.foot))} \\end{gathered}`;

@@ -2,7 +2,7 @@
 // outside half-planes shaded and labelled, and Python's (u, v) as a dot. Dragging the dot moves
 // P parallel to the triangle's plane (r kept), so the crossing in 3D follows: one thing, two views.
 import { effect } from "@preact/signals-core";
-import { formatNumber } from "../state/format";
+import { showNumber } from "../panels/text";
 import type { Actions } from "../state/actions";
 import { dragGrain } from "../state/precision";
 import type { Store } from "../state/store";
@@ -87,7 +87,7 @@ export function mountUvInset(root: HTMLElement, store: Store, actions: Actions):
     dot.setAttribute("cy", String(y));
     dot.dataset.u = String(u);
     dot.dataset.v = String(v);
-    readout.textContent = `u = ${formatNumber(u)}, v = ${formatNumber(v)}, u + v = ${formatNumber(u + v)}`;
+    readout.textContent = `u = ${showNumber(u)}, v = ${showNumber(v)}, u + v = ${showNumber(u + v)}`;
   });
 
   // Drag: the move is relative to where the drag began, so a lagging answer never makes it jump.

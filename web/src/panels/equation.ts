@@ -39,7 +39,12 @@ export function mountEquation(root: HTMLElement, store: Store): EquationPanel {
   const waiting = h("p", { class: "muted" });
   const matrixHook = step("With the numbers", numeric.el);
   Object.assign(matrixHook.dataset, { testid: "matrix", value: "" });
-  const inverseHook = step("The inverse", inverse.el, det.el);
+  const kappa = h(
+    "p",
+    { class: "eq-note muted" },
+    "κ: how much the rounding of the inputs can grow in α, u, v (near 1: safe; huge: the ray is nearly parallel).",
+  );
+  const inverseHook = step("The inverse", inverse.el, det.el, kappa);
   Object.assign(inverseHook.dataset, { testid: "inverse", value: "" });
   const numbers = h(
     "div",

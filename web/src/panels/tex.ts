@@ -19,7 +19,9 @@ export const SYM = {
   r: paint("r", "\\vec{r}"),
   e12: paint("e12", "\\vec{e}_{12}"),
   e13: paint("e13", "\\vec{e}_{13}"),
-  n: paint("n", "\\hat{n}"),
+  n: paint("n", "\\vec{n}"),
+  /** The unit normal n/|n| (the distance steps); n itself is not of unit length. */
+  nHat: paint("n", "\\hat{n}"),
   P: paint("P", "\\vec{P}"),
   p: paint("point", "\\vec{p}"),
   v1: "\\vec{v}_1",

@@ -11,6 +11,13 @@ import {
 } from "./scene";
 import { exactNumber } from "./format";
 import { DEFAULT_SETTINGS, SETTING_KEYS, parseSettings, settingsToParams, type Settings } from "./settings";
+// The named cases, read here (not through cases/cases.ts, which builds links with toHash) so
+// that #preset=name alone opens that case's scene.
+import CASE_DATA from "../cases/cases.json";
+
+const CASE_SCENES = new Map(
+  (CASE_DATA as unknown as { name: string; mode: Settings["mode"]; scene: Scene }[]).map((c) => [c.name, c]),
+);
 
 /**
  * The hash's key=value pairs. Not URLSearchParams: that reads "+" as a space, and a
@@ -64,8 +71,16 @@ function parseVec3(name: HandleName, raw: string): Vec3 | string {
 
 export function parseHash(hash: string): ParsedHash {
   const params = hashParams(hash);
-  const scene: Record<HandleName, Vec3> = { ...DEFAULT_SCENE };
   const problems: string[] = [];
+  // A known preset is the base scene (and mode, unless the link names one); the link's own
+  // handles still win, as they would after the case was moved.
+  const presetName = params.get("preset");
+  const preset = presetName === undefined ? undefined : CASE_SCENES.get(presetName);
+  if (presetName !== undefined && preset === undefined) {
+    problems.push(`There is no case named ${quote(presetName)}; showing the default scene.`);
+    params.delete("preset");
+  }
+  const scene: Record<HandleName, Vec3> = { ...(preset?.scene ?? DEFAULT_SCENE) };
   for (const name of HANDLE_NAMES) {
     const raw = params.get(name);
     params.delete(name);
@@ -75,6 +90,7 @@ export function parseHash(hash: string): ParsedHash {
     else scene[name] = parsed;
   }
   const { settings, problems: settingProblems } = parseSettings(params);
+  if (preset && !params.has("mode")) settings.mode = preset.mode;
   for (const key of SETTING_KEYS) params.delete(key);
   // Other keys are said once and dropped: the next link written leaves them out, so a junk key
   // is never carried into every later link and copy.

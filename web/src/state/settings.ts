@@ -97,7 +97,11 @@ const list = (raw: string): string[] => raw.split(",").filter(Boolean);
 
 const PARSERS: { [K in keyof Settings]: Parser<K> } = {
   mode: oneOf(MODES),
-  step: integer(0, 99),
+  // Counted from 1 in the link, as the page shows it ("Step 3 of 13" is step=3); 0-based inside.
+  step: (raw) => {
+    const parsed = integer(1, 100)(raw);
+    return "value" in parsed ? ok(parsed.value - 1) : parsed;
+  },
   present: flag,
   embed: flag,
   lock: (raw) => {
@@ -167,7 +171,14 @@ export function settingsToParams(settings: Settings): [string, string][] {
     const value = settings[key];
     if (JSON.stringify(value) === JSON.stringify(DEFAULT_SETTINGS[key])) continue;
     if (value === null) continue;
-    const text = typeof value === "boolean" ? "1" : Array.isArray(value) ? value.join(",") : String(value);
+    const text =
+      key === "step"
+        ? String((value as number) + 1)
+        : typeof value === "boolean"
+          ? "1"
+          : Array.isArray(value)
+            ? value.join(",")
+            : String(value);
     params.push([key, text]);
   }
   return params;
