@@ -47,6 +47,18 @@ test("a question hides the verdict; the answer reveals Python's verdict and the 
   await expect(page.getByTestId("step-title")).toHaveText(stepTitle!);
 });
 
+test("opening the tab deals a hidden scene at once, and the first click answers", async ({ page }) => {
+  await openApp(page);
+  const before = await page.evaluate(() => JSON.stringify(location.hash));
+  await page.getByTestId("tab-exercise").click();
+  await expect(page.getByTestId("verdict")).toBeHidden(); // a question is open, no click on New scene
+  await expect.poll(() => page.evaluate(() => JSON.stringify(location.hash))).not.toBe(before);
+  // Clicked at once, maybe before Python has answered the new scene: that one click counts.
+  await page.getByTestId("guess-miss").click();
+  await expect(page.getByTestId("exercise-reveal")).toBeVisible();
+  await expect(page.getByTestId("exercise-score")).toHaveAttribute("data-value", /^[01]\/1$/);
+});
+
 test("the harder level asks for u and v and says how close the estimate was", async ({ page }) => {
   await openApp(page);
   await page.getByTestId("tab-exercise").click();
@@ -71,5 +83,8 @@ test("the harder level asks for u and v and says how close the estimate was", as
   await page.getByTestId("guess-v").fill((v - 0.05).toFixed(3));
   await page.getByTestId(`guess-${await pythonGuess(page)}`).click();
   await expect(page.getByTestId("exercise-reveal")).toContainText("): close.");
+  await expect(page.getByTestId("exercise-reveal")).toContainText(
+    "Off by 0.05 in u and 0.05 in v; within ±0.15 counts as close.",
+  );
   await expect(page.getByTestId("exercise-score")).toHaveAttribute("data-value", "1/1");
 });

@@ -99,12 +99,24 @@ describe("exercise", () => {
     expect(seen).not.toContain("distance-face"); // the exercise asks about rays only
   });
 
+  it("varies the triangle, not only (0,0,0), (2,0,0), (0,2,0)", () => {
+    let i = 3;
+    const rng = () => ((i = (i * 9301 + 49297) % 233280), i / 233280);
+    const triangles = new Set<string>();
+    for (let k = 0; k < 200; k++) {
+      const s = pickScene(rng);
+      triangles.add(JSON.stringify([s.v1, s.v2, s.v3]));
+    }
+    expect(triangles.size).toBeGreaterThan(50);
+  });
+
   it("never puts −0 in a scene (the link and the test hooks write it as 0)", () => {
     let i = 7;
     const rng = () => ((i = (i * 9301 + 49297) % 233280), i / 233280);
     for (let k = 0; k < 2000; k++) {
       const s = pickScene(rng);
-      for (const v of Object.values(s)) for (const x of v) expect(Object.is(x, -0)).toBe(false);
+      const zeros = Object.values(s).flatMap((v) => v.filter((x) => Object.is(x, -0)));
+      if (zeros.length > 0) expect(s).toBe("a scene without −0");
     }
   });
 

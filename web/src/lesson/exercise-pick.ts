@@ -10,12 +10,25 @@ export type Guess = "hit" | "miss" | "none";
 /** A scene for the exercise; `random` in [0, 1) as from Math.random (injectable for tests). */
 export function pickScene(random: () => number = Math.random): Scene {
   const fixed = CASES.filter((c) => c.mode === "ray");
-  if (random() < 0.5) return fixed[Math.floor(random() * fixed.length)]!.scene;
-  // "+ 0" folds −0 (Math.round(-0.04) is −0) into 0, as a link would write it.
-  const r1 = (lo: number, hi: number) => Math.round((lo + (hi - lo) * random()) * 10) / 10 + 0;
-  const P: Vec3 = [r1(-0.5, 2), r1(-0.5, 2), r1(0.5, 2.5)];
-  const r: Vec3 = [r1(-0.6, 0.6), r1(-0.6, 0.6), -1];
-  return { v1: [0, 0, 0], v2: [2, 0, 0], v3: [0, 2, 0], P, r };
+  if (random() < 0.35) return fixed[Math.floor(random() * fixed.length)]!.scene;
+  // Tenths, as a student would type them; "+ 0" folds −0 (Math.round(-0.04) is −0) into 0.
+  const tenth = (x: number) => Math.round(x * 10) / 10 + 0;
+  const rand = (lo: number, hi: number) => lo + (hi - lo) * random();
+  const vec = (f: (i: number) => number): Vec3 => [tenth(f(0)), tenth(f(1)), tenth(f(2))];
+  // A different triangle each time: v1 anywhere near the origin, the edges long enough to see.
+  const v1 = vec((i) => (i < 2 ? rand(-1, 1) : rand(-0.5, 0.5)));
+  const e12: Vec3 = [rand(1.2, 3), rand(-1, 1), rand(-0.8, 0.8)];
+  const e13: Vec3 = [rand(-1, 1), rand(1.2, 3), rand(-0.8, 0.8)];
+  const v2 = vec((i) => v1[i]! + e12[i]!);
+  const v3 = vec((i) => v1[i]! + e13[i]!);
+  // Aim at a point of the plane with (u, v) around the triangle, from ahead of it or (rarely) past it.
+  const u = rand(-0.3, 1.1);
+  const v = rand(-0.3, 1.1);
+  const q = [0, 1, 2].map((i) => v1[i]! + u * (v2[i]! - v1[i]!) + v * (v3[i]! - v1[i]!));
+  const r: Vec3 = vec((i) => (i < 2 ? rand(-0.6, 0.6) : -1));
+  const t = random() < 0.15 ? -rand(0.5, 1.5) : rand(1, 2.5);
+  const P = vec((i) => q[i]! - t * r[i]!);
+  return { v1, v2, v3, P, r };
 }
 
 /** The right answer to "does the ray hit the triangle?", from Python's intersection. */

@@ -26,6 +26,8 @@ const UV_TOLERANCE = 0.15;
 export interface Exercise {
   /** Whether an exercise question is on screen (hides the answer elsewhere on the page). */
   readonly active: { value: boolean };
+  /** The tab opened: deal a hidden scene at once unless a question is already open. */
+  open(): void;
   stop(): void;
   dispose(): void;
 }
@@ -69,8 +71,11 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
   };
   showScore();
   let asking = false;
+  // A click before Python has answered the new scene is kept and answered when it has.
+  let pending: Guess | null = null;
 
   function ask(): void {
+    pending = null;
     if (!actions.dealExercise(pickScene()).ok) return; // a page that locks handles: the notice says why
     active.value = true;
     asking = true;
@@ -83,8 +88,14 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
   }
 
   function answer(guess: Guess): void {
-    const result = store.result.value;
-    if (!asking || !result?.ok || !store.current.value) return;
+    if (!asking) return;
+    const result = store.result.peek();
+    if (!result?.ok || !store.current.peek()) {
+      pending = guess;
+      setText(question, "Asking Python…");
+      return;
+    }
+    pending = null;
     asking = false;
     const x = result.intersect;
     const expected = expectedGuess(x);
@@ -96,10 +107,18 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
     if (x.alpha !== null && x.u !== null && x.v !== null) {
       lines.push(`α = ${showNumber(x.alpha)}, u = ${showNumber(x.u)}, v = ${showNumber(x.v)}.`);
       if (harder.checked) {
-        const gu = Number(uIn.value);
-        const gv = Number(vIn.value);
-        const close = Math.abs(gu - x.u) <= UV_TOLERANCE && Math.abs(gv - x.v) <= UV_TOLERANCE;
-        lines.push(`Your (u, v) = (${showNumber(gu)}, ${showNumber(gv)}): ${close ? "close" : "off"}.`);
+        const gu = uIn.value.trim() === "" ? NaN : Number(uIn.value);
+        const gv = vIn.value.trim() === "" ? NaN : Number(vIn.value);
+        if (!Number.isFinite(gu) || !Number.isFinite(gv)) lines.push("You gave no estimate of u and v.");
+        else {
+          const du = Math.abs(gu - x.u);
+          const dv = Math.abs(gv - x.v);
+          const close = du <= UV_TOLERANCE && dv <= UV_TOLERANCE;
+          lines.push(
+            `Your (u, v) = (${showNumber(gu)}, ${showNumber(gv)}): ${close ? "close" : "off"}. ` +
+              `Off by ${showNumber(du, 2)} in u and ${showNumber(dv, 2)} in v; within ±${UV_TOLERANCE} counts as close.`,
+          );
+        }
       }
     }
     const step = explainingStep(x);
@@ -119,6 +138,7 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
 
   function stop(): void {
     asking = false;
+    pending = null;
     active.value = false;
     view.showAnswer(true);
   }
@@ -129,13 +149,20 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
   const stopClass = effect(() => {
     document.body.classList.toggle("exercise-asking", active.value);
   });
+  const stopPending = effect(() => {
+    if (store.current.value && store.result.value?.ok && pending !== null) answer(pending);
+  });
 
   return {
     active,
+    open() {
+      if (!asking) ask();
+    },
     stop,
     dispose() {
       stop();
       stopClass();
+      stopPending();
       root.replaceChildren();
     },
   };

@@ -57,7 +57,10 @@ export function mountLesson(
   disposers.push(
     mountTabs(els.tabs, store, actions, {
       panels: { walkthrough: els.walkthrough, gallery: els.gallery, python: els.python, exercise: els.exercise },
-      onOpen: (name) => name === "python" && python.open(),
+      onOpen: (name) => {
+        if (name === "python") python.open();
+        if (name === "exercise") exercise.open();
+      },
       onClose: (name) => name === "exercise" && exercise.stop(),
     }),
   );
