@@ -1,6 +1,6 @@
 // Exercise mode: predict, then check. The answer is hidden until the student commits.
 import { expect, test, type Page } from "./test";
-import { openApp, pageErrors, settledScene } from "./app";
+import { currentScene, openApp, pageErrors, settledScene } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -49,10 +49,10 @@ test("a question hides the verdict; the answer reveals Python's verdict and the 
 
 test("opening the tab deals a hidden scene at once, and the first click answers", async ({ page }) => {
   await openApp(page);
-  const before = await page.evaluate(() => JSON.stringify(location.hash));
+  const before = JSON.stringify(await currentScene(page));
   await page.getByTestId("tab-exercise").click();
   await expect(page.getByTestId("verdict")).toBeHidden(); // a question is open, no click on New scene
-  await expect.poll(() => page.evaluate(() => JSON.stringify(location.hash))).not.toBe(before);
+  await expect.poll(async () => JSON.stringify(await currentScene(page))).not.toBe(before);
   // Clicked at once, maybe before Python has answered the new scene: that one click counts.
   await page.getByTestId("guess-miss").click();
   await expect(page.getByTestId("exercise-reveal")).toBeVisible();
