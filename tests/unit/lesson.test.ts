@@ -33,6 +33,22 @@ describe("walkthrough steps", () => {
     for (const s of STEPS) expect(s.tex(null).length).toBeGreaterThan(5);
   });
 
+  it("write n = e12 × e13 (not unit) and n̂ = n/|n| only in the distance steps", () => {
+    const hat = "\\hat{n}";
+    expect(STEPS[1]!.tex(null)).not.toContain(hat);
+    expect(STEPS[1]!.tex(null)).toContain("\\vec{n}");
+    expect(STEPS[1]!.text).toMatch(/lecture writes n̂ = e12 × e13.*unit normal n̂ = n\/\|n\|.*α is not the distance/);
+    for (const s of STEPS.slice(0, -3)) expect(s.tex(null)).not.toContain(hat);
+    expect(STEPS[10]!.tex(null)).toContain(hat);
+    expect(STEPS[10]!.tex(null)).toContain("\\frac");
+    expect(STEPS[11]!.tex(null)).toContain(`-${"{\\htmlClass{c-n}{\\hat{n}}}"}`);
+  });
+
+  it("say when the inverse exists and what κ means", () => {
+    expect(STEPS[7]!.text).toContain("the ray is not parallel and the triangle is not degenerate");
+    expect(STEPS[7]!.text).toMatch(/κ, the condition number/);
+  });
+
   it("clamp step numbers into the walkthrough", () => {
     expect(clampStep(-3)).toBe(0);
     expect(clampStep(99)).toBe(STEPS.length - 1);
@@ -83,12 +99,24 @@ describe("exercise", () => {
     expect(seen).not.toContain("distance-face"); // the exercise asks about rays only
   });
 
+  it("varies the triangle, not only (0,0,0), (2,0,0), (0,2,0)", () => {
+    let i = 3;
+    const rng = () => ((i = (i * 9301 + 49297) % 233280), i / 233280);
+    const triangles = new Set<string>();
+    for (let k = 0; k < 200; k++) {
+      const s = pickScene(rng);
+      triangles.add(JSON.stringify([s.v1, s.v2, s.v3]));
+    }
+    expect(triangles.size).toBeGreaterThan(50);
+  });
+
   it("never puts −0 in a scene (the link and the test hooks write it as 0)", () => {
     let i = 7;
     const rng = () => ((i = (i * 9301 + 49297) % 233280), i / 233280);
     for (let k = 0; k < 2000; k++) {
       const s = pickScene(rng);
-      for (const v of Object.values(s)) for (const x of v) expect(Object.is(x, -0)).toBe(false);
+      const zeros = Object.values(s).flatMap((v) => v.filter((x) => Object.is(x, -0)));
+      if (zeros.length > 0) expect(s).toBe("a scene without −0");
     }
   });
 
