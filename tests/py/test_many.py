@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from raytri import intersect
@@ -43,10 +43,13 @@ def expected_code(hit):
         return PARALLEL if hit.status == "parallel" else DEGENERATE
     if hit.status == "inside":
         return INSIDE
-    tol_u, tol_v = hit.tolerance[1], hit.tolerance[2]
-    if hit.u < -tol_u:
+    # The first of the lecture's tests that fails, by the signs that decided the verdict: the
+    # exact solution where fractions decided, else the floats (their signs are then settled).
+    by_exact = hit.decided_by == "exact" and hit.exact
+    u, v = (hit.exact["u"], hit.exact["v"]) if by_exact else (hit.u, hit.v)
+    if u < 0:
         return U_NEGATIVE
-    if hit.v < -tol_v:
+    if v < 0:
         return V_NEGATIVE
     return SUM_ABOVE_ONE
 
@@ -72,6 +75,7 @@ def check_against_intersect(P, R, v1, v2, v3):
 
 @settings(max_examples=300)
 @given(scenes(real) | scenes(integer) | scenes(decimal))
+@example(([0.0, 1e-14, 0.0], [[1.0, 0.0, 0.0]], [0.0, -12.0, -1.0], [0, 0, 0.0], [0, 0, 1.0]))
 def test_many_agrees_with_intersect(scene):
     check_against_intersect(*scene)
 
