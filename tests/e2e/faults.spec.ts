@@ -79,6 +79,9 @@ for (const [what, pattern, broken] of [
         ? route.fulfill({ status: 404, body: "not found" })
         : route.fulfill({ status: 200, body: Buffer.from("this is not a wheel".repeat(100)) }),
     );
+    // The numpy snapshot needs no wheel: refuse it, so Python starts the way that reads the wheel.
+    const snapshot = "**/pyodide/numpy-snapshot.json";
+    if (broken === "corrupt") await page.route(snapshot, (route) => route.fulfill({ status: 404, body: "" }));
     await page.goto("./");
     const engine = page.getByTestId("engine");
     await expect(engine).toHaveAttribute("data-state", "error", { timeout: 60_000 });
@@ -96,6 +99,7 @@ for (const [what, pattern, broken] of [
     expect((await currentScene(page)).v3).not.toEqual(before);
 
     await page.unroute(pattern);
+    if (broken === "corrupt") await page.unroute(snapshot);
     await retry.click();
     await expect(engine).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
     await expectPythonMatches(page);
