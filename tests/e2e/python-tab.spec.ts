@@ -30,7 +30,7 @@ test("the tab shows the exact files the worker runs, syntax-highlighted", async 
     (window as unknown as { __raytri: { python: { files(): Record<string, string> } } }).__raytri.python.files(),
   );
   for (const name of names) expect(shown[name]).toBe(readFileSync(`py/raytri/${name}`, "utf-8"));
-  await expect(page.locator(".cm-content")).toContainText("class Intersection:");
+  await expect(page.locator(".cm-content")).toContainText("Intersection of a ray with a triangle");
   // Highlighted: CodeMirror wraps keywords, names and strings in their own spans.
   expect(await page.locator(".cm-content .cm-line span").count()).toBeGreaterThan(20);
 });

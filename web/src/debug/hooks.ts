@@ -30,6 +30,8 @@ export function installHooks(app: App, solver: () => SolverClient | null): Hooks
       },
       /** Ends the worker the way a crash would, without telling the client. */
       killWorkerForTest: () => worker?.terminate(),
+      /** Runs edited solver files, as the Python tab's Run does. */
+      loadSolver: (files: Record<string, string>, scene: Scene) => solver()!.loadSolver(files, scene),
     },
   };
   Object.assign(window, { __raytri: hook });
