@@ -17,8 +17,9 @@ test("served under a sub-path, it loads everything from there and nowhere else",
   expect((await numbers(page)).alpha).toBe(2);
   const elsewhere = requested.filter((url) => !url.startsWith(SUBPATH_URL) && !url.startsWith("data:"));
   expect(elsewhere).toEqual([]);
-  // The runtime, numpy and the solver's own .py files all came from the app's folder.
-  for (const part of ["pyodide.asm.wasm", "python_stdlib.zip", "numpy-2.4.3", ".py"]) {
+  // The runtime, numpy (inside the start-up snapshot, with its compiled modules) and the solver's
+  // own .py files all came from the app's folder.
+  for (const part of ["pyodide.asm.wasm", "numpy-snapshot", "numpy-so/", ".py"]) {
     expect(requested.some((url) => url.startsWith(SUBPATH_URL) && url.includes(part))).toBe(true);
   }
 });
