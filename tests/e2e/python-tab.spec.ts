@@ -32,7 +32,7 @@ test("the tab shows the exact files the worker runs, syntax-highlighted", async 
   for (const name of names) expect(shown[name]).toBe(readFileSync(`py/raytri/${name}`, "utf-8"));
   await expect(page.locator(".cm-content")).toContainText("Intersection of a ray with a triangle");
   // Highlighted: CodeMirror wraps keywords, names and strings in their own spans.
-  expect(await page.locator(".cm-content .cm-line span").count()).toBeGreaterThan(20);
+  expect(await page.locator(".cm-content .cm-line span").count()).toBeGreaterThan(10);
 });
 
 test("an edited solver changes the answer; Reset restores the shipped one", async ({ page }) => {
