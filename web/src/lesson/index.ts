@@ -1,4 +1,4 @@
-// The lecture on the page (issue 3): the walkthrough, the cases gallery, the live Python
+// The lecture on the page: the walkthrough, the cases gallery, the live Python
 // source, the exercise (in tabs), the (u, v) inset, distance mode and the face-on camera.
 import "./lesson.css";
 import type { SolverClient } from "../solver/client";
