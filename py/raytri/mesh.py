@@ -553,7 +553,9 @@ def _bounds(bounds: object) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
-def voxelize(vertices: object, faces: object, shape: object, bounds: object = None) -> np.ndarray:
+def voxelize(
+    vertices: object, faces: object, shape: object, bounds: object = None, *, rows: object = None
+) -> np.ndarray:
     """Fill a grid of cells: True where the cell's centre is strictly inside the mesh.
 
     Cell ``idx`` holds ``contains(lo + (idx + 0.5)·(hi − lo)/shape)`` (:func:`cell_centres`),
@@ -568,11 +570,15 @@ def voxelize(vertices: object, faces: object, shape: object, bounds: object = No
         Cells along x, y, z; at most :data:`MAX_CELLS` in all.
     bounds : (lo, hi), optional
         The grid's box; default the mesh's bounding box.
+    rows : (i0, i1), optional
+        Only the cells with i0 ≤ i < i1 (x index), exactly as the whole grid has them: each
+        column is its own ray, so a grid made a slab at a time equals the grid made at once
+        (the page voxelizes this way, to show progress and to stay cancellable).
 
     Returns
     -------
     numpy.ndarray
-        bool, of the given shape.
+        bool, of the given shape (with ``rows``: of shape (i1 − i0, ny, nz)).
 
     Examples
     --------
@@ -586,6 +592,9 @@ def voxelize(vertices: object, faces: object, shape: object, bounds: object = No
     if bounds is None:
         bounds = default_bounds(vertices, faces)
     xc, yc, zc = cell_centres(shape, bounds)
+    if rows is not None:
+        i0, i1 = _rows(rows, shape[0])
+        xc = xc[i0:i1]
     with np.errstate(all="ignore"):
         # Only faces whose box holds a column's centre can meet a column's ray.
         def meets_a_column(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -595,6 +604,18 @@ def voxelize(vertices: object, faces: object, shape: object, bounds: object = No
 
         tris = _prepare(vertices, faces, meets_a_column)
         return _voxelize(tris, xc, yc, zc)
+
+
+def _rows(rows: object, nx: int) -> tuple[int, int]:
+    """Check a slab of rows (i0, i1): ints with 0 ≤ i0 < i1 ≤ nx."""
+    if not isinstance(rows, list | tuple) or len(rows) != 2:
+        raise TypeError(f"rows must be a pair (i0, i1) of ints, got {rows!r}")
+    if any(isinstance(i, bool) or not isinstance(i, int | np.integer) for i in rows):
+        raise TypeError(f"rows must be a pair (i0, i1) of ints, got {rows!r}")
+    i0, i1 = int(rows[0]), int(rows[1])
+    if not 0 <= i0 < i1 <= nx:
+        raise ValueError(f"rows must have 0 <= i0 < i1 <= {nx}, got {(i0, i1)!r}")
+    return i0, i1
 
 
 def _voxelize(tris: _Triangles, xc: np.ndarray, yc: np.ndarray, zc: np.ndarray) -> np.ndarray:

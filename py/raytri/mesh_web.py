@@ -28,6 +28,7 @@ Using the current mesh:
   (bounds optional: the mesh's box) → framed: header ``{"ok", "shape", "bounds", "filled":
   cells inside, "seconds", "bytes"}`` then the grid as ``numpy.packbits`` of the C-order
   bool array (index (i, j, k) is bit ``(i·ny + j)·nz + k``, most significant bit first).
+  ``"rows": [i0, i1]`` makes the grid a slab at a time (see :func:`voxelize`).
 - ``closest(point_json: str) -> str``: ``{"P": [x, y, z]}`` →
   ``{"ok": true, **MeshClosest.to_dict(), "seconds"}``.
 
@@ -193,7 +194,12 @@ def contains(points: object, naive_json: object = "false") -> bytes:
 
 
 def voxelize(request_json: object) -> bytes:
-    """Voxelize the current mesh; answer the packed grid, framed with its header."""
+    """Voxelize the current mesh; answer the packed grid, framed with its header.
+
+    With ``"rows": [i0, i1]`` in the request only that slab of x rows is made, into a grid
+    kept here between calls: the first slab starts at 0, each next one where the last ended,
+    and until the last (i1 = nx) the answer is only ``{"ok", "done": i1, "total": nx}``.
+    """
     started = time.perf_counter()
     try:
         request = _json(request_json, "the request")
@@ -205,7 +211,14 @@ def voxelize(request_json: object) -> bytes:
         bounds = request.get("bounds")
         if bounds is None:
             bounds = mesh.default_bounds(vertices, faces)
-        grid = mesh.voxelize(vertices, faces, shape, bounds=bounds)
+        rows = request.get("rows")
+        if rows is None:
+            grid = mesh.voxelize(vertices, faces, shape, bounds=bounds)
+            seconds = time.perf_counter() - started
+        else:
+            grid, seconds = _voxelize_rows(vertices, faces, shape, bounds, rows, started)
+            if grid is None:
+                return _frame({"ok": True, "done": rows[1], "total": shape[0], "seconds": seconds})
         packed = np.packbits(grid, axis=None).tobytes()
         lo, hi = (np.asarray(b, dtype=np.float64).tolist() for b in bounds)
         header = {
@@ -213,12 +226,40 @@ def voxelize(request_json: object) -> bytes:
             "shape": list(grid.shape),
             "bounds": [lo, hi],
             "filled": int(grid.sum()),
-            "seconds": time.perf_counter() - started,
+            "seconds": seconds,
             "bytes": len(packed),
         }
         return _frame(header, packed)
     except Exception as error:  # noqa: BLE001
+        _state.pop("grid", None)
         return _frame(_error(error))
+
+
+def _voxelize_rows(vertices, faces, shape, bounds, rows, started):
+    """Fill one slab of the kept grid; return (the grid when complete else None, seconds)."""
+    slab = mesh.voxelize(vertices, faces, shape, bounds=bounds, rows=rows)
+    i0, i1 = rows
+    key = (tuple(shape), json.dumps(np.asarray(bounds, dtype=np.float64).tolist()))
+    if i0 == 0:
+        _state["grid"] = {
+            "key": key,
+            "cells": np.zeros(shape, dtype=bool),
+            "next": 0,
+            "seconds": 0.0,
+        }
+    kept = _state.get("grid")
+    if kept is None or kept["key"] != key or kept["next"] != i0:
+        _state.pop("grid", None)
+        raise ValueError(
+            "rows must continue the grid begun with rows [0, …] for the same shape and bounds"
+        )
+    kept["cells"][i0:i1] = slab
+    kept["next"] = i1
+    kept["seconds"] += time.perf_counter() - started
+    if i1 < shape[0]:
+        return None, kept["seconds"]
+    _state.pop("grid")
+    return kept["cells"], kept["seconds"]
 
 
 def closest(point_json: object) -> str:

@@ -133,6 +133,80 @@ test("voxelize: instances drawn and Python's time shown", async ({ page }) => {
   expect(Number(await page.getByTestId("voxel-status").getAttribute("data-ms"))).toBeGreaterThan(0);
 });
 
+test("the voxel grid sliced by its slider: fewer cells drawn, and all again at the top", async ({ page }) => {
+  await openApp(page, "#mode=solid&mesh=cube");
+  await expect.poll(() => meshFaces(page)).toMatchObject({ name: "cube" });
+  await page.getByText("Voxelize", { exact: true }).first().click();
+  await page.getByTestId("voxel-n").fill("16");
+  await page.getByTestId("voxelize").click();
+  await expect(page.getByTestId("voxel-status")).toContainText("16³ grid", { timeout: 60_000 });
+  const drawn = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
+  // The cube fills its own box: every one of the 16³ cells.
+  expect(await drawn()).toBe(4096);
+  const slider = page.getByTestId("voxel-slice");
+  await slider.focus();
+  for (let i = 0; i < 12; i++) await page.keyboard.press("ArrowLeft");
+  await expect(slider).toHaveValue("4");
+  await expect(page.getByText("cut below z layer 4 of 16")).toBeVisible();
+  await expect.poll(drawn).toBe(4 * 256);
+  await page.keyboard.press("End");
+  await expect.poll(drawn).toBe(4096);
+});
+
+test("voxelizing runs in slabs: progress shows, Cancel stops it and keeps the grid before", async ({ page }) => {
+  await openApp(page, "#mode=solid&mesh=bunny");
+  await expect.poll(() => meshFaces(page), { timeout: 60_000 }).toMatchObject({ name: "bunny" });
+  await page.getByText("Voxelize", { exact: true }).first().click();
+  await page.getByTestId("voxel-n").fill("16");
+  await page.getByTestId("voxelize").click();
+  await expect(page.getByTestId("voxel-status")).toContainText("16³ grid", { timeout: 60_000 });
+  const before = await page.getByTestId("voxel-status").textContent();
+  await page.getByTestId("voxel-n").fill("256");
+  await page.getByTestId("voxelize").click();
+  await expect(page.getByTestId("voxel-progress")).toBeVisible();
+  await expect(page.getByTestId("voxel-status")).toContainText(/voxelizing… \(256³ cells, [1-9]\d? %\)/, {
+    timeout: 60_000,
+  });
+  // Python answers the ray between slabs: a drag of P is not held up by the grid.
+  const moved = await page.evaluate(() => {
+    const hook = (window as unknown as { __raytri: { actions: { setScene(p: object): void } } }).__raytri;
+    hook.actions.setScene({ P: [0.01, 0.12, 0.02] });
+    return true;
+  });
+  expect(moved).toBe(true);
+  await expect
+    .poll(() =>
+      page.evaluate(
+        () =>
+          (window as unknown as { __raytri: { store: { solid: { value: { crossings: { P: number[] } | null } } } } })
+            .__raytri.store.solid.value.crossings?.P,
+      ),
+    )
+    .toEqual([0.01, 0.12, 0.02]);
+  await expect(page.getByTestId("voxel-status")).toContainText("voxelizing…");
+  await page.getByTestId("voxel-cancel").click();
+  await expect(page.getByTestId("voxel-status")).toContainText("Cancelled.", { timeout: 30_000 });
+  await expect(page.getByTestId("voxel-status")).toContainText(before!.trim());
+  await expect(page.getByTestId("voxel-progress")).toBeHidden();
+  expect(await page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount())).toBeGreaterThan(0);
+});
+
+test("the distance from P to the solid, signed by inside or outside", async ({ page }) => {
+  await openApp(page, "#mode=solid&mesh=cube&P=1,1,1.5&r=0,0,1");
+  const nearest = page.getByTestId("solid-closest");
+  await expect(nearest).toHaveText(
+    /^Distance from P to the surface: 0\.5 \(nearest point inside a face of triangle \d+\); P is inside: signed distance −0\.5\.$/,
+  );
+  await expect(nearest).toHaveAttribute("data-signed", "-0.5");
+  await page.evaluate(() =>
+    (window as unknown as { __raytri: { actions: { setScene(p: object): void } } }).__raytri.actions.setScene({
+      P: [3, 3, 3],
+    }),
+  );
+  await expect(nearest).toContainText("at a vertex");
+  await expect(nearest).toHaveAttribute("data-signed", /^1\.73205/);
+});
+
 test("a ray through a shared edge: the naive inclusive test counts it twice", async ({ page }) => {
   await openApp(page, "#mode=solid");
   await page.getByText("A ray through a shared edge").click();

@@ -1,6 +1,7 @@
 """raytri.mesh: contains, crossings, voxelize and closest_point on closed meshes."""
 
 import doctest
+import itertools
 from collections import Counter
 
 import numpy as np
@@ -363,6 +364,44 @@ def test_voxelize_equals_contains_on_odd_grids(shape, case, offset, quarter):
     a = lo + offset * 0.25
     b = a + quarter * 0.25 * max(shape) * 2
     voxel_matches_contains(V, F, shape, ([a, a - 0.25, a], [b, b, b + 0.5]))
+
+
+@settings(max_examples=30)
+@given(
+    st.sampled_from(sorted(EXACT_CASES)),
+    st.tuples(st.integers(1, 9), st.integers(1, 9), st.integers(1, 9)),
+    st.lists(st.integers(1, 8), min_size=1, max_size=9),
+)
+def test_voxelize_a_slab_at_a_time_equals_the_whole_grid(case, shape, widths):
+    make, _, (lo, hi) = EXACT_CASES[case]
+    V, F = make()
+    bounds = ([lo - 0.25] * 3, [hi + 0.5] * 3)
+    whole = voxelize(V, F, shape, bounds)
+    edges = np.minimum(np.cumsum([0, *widths]), shape[0])
+    edges = np.unique(np.append(edges, shape[0]))
+    slabs = [
+        voxelize(V, F, shape, bounds, rows=(int(a), int(b))) for a, b in itertools.pairwise(edges)
+    ]
+    assert np.array_equal(np.concatenate(slabs), whole)
+
+
+@pytest.mark.parametrize(
+    ("rows", "error"),
+    [
+        ((0, 0), ValueError),
+        ((2, 1), ValueError),
+        ((0, 5), ValueError),
+        ((-1, 2), ValueError),
+        ((0.0, 1), TypeError),
+        ((0,), TypeError),
+        ("01", TypeError),
+        ((True, 2), TypeError),
+    ],
+)
+def test_voxelize_rows_are_checked(rows, error):
+    V, F = shapes.split_cube(1)
+    with pytest.raises(error, match="rows"):
+        voxelize(V, F, (4, 4, 4), rows=rows)
 
 
 def test_voxelize_default_bounds_are_the_box():

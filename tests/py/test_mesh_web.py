@@ -114,6 +114,34 @@ def test_errors_are_answers_not_exceptions(call, word):
     assert word in data["error"], data["error"]
 
 
+def test_voxelize_a_slab_at_a_time():
+    mesh_web.load_builtin("torus")
+    request = {"shape": [7, 5, 6]}
+    whole_header, whole_bits = unframe(mesh_web.voxelize(json.dumps(request)))
+    for i0, i1 in [(0, 3), (3, 4)]:
+        header, payload = unframe(mesh_web.voxelize(json.dumps({**request, "rows": [i0, i1]})))
+        assert header == {"ok": True, "done": i1, "total": 7, "seconds": header["seconds"]}
+        assert payload == b""
+    header, bits = unframe(mesh_web.voxelize(json.dumps({**request, "rows": [4, 7]})))
+    assert bits == whole_bits
+    assert header["filled"] == whole_header["filled"]
+    assert header["shape"] == [7, 5, 6]
+
+
+@pytest.mark.parametrize("rows", [[3, 5], [0, 3, 9], [1, 2]])
+def test_voxelize_slabs_must_continue_the_grid(rows):
+    mesh_web.load_builtin("torus")
+    unframe(mesh_web.voxelize(json.dumps({"shape": [7, 5, 6], "rows": [0, 2]})))
+    header, _ = unframe(mesh_web.voxelize(json.dumps({"shape": [7, 5, 6], "rows": rows})))
+    assert header["ok"] is False
+    assert "rows" in header["error"]
+    # A new mesh forgets a grid half made.
+    unframe(mesh_web.voxelize(json.dumps({"shape": [7, 5, 6], "rows": [0, 2]})))
+    mesh_web.load_builtin("split-cube")
+    header, _ = unframe(mesh_web.voxelize(json.dumps({"shape": [7, 5, 6], "rows": [2, 7]})))
+    assert header["ok"] is False
+
+
 def test_no_mesh_loaded():
     mesh_web._state.clear()
     assert "no mesh" in json.loads(mesh_web.crossings('{"P": [0,0,0], "r": [0,0,1]}'))["error"]

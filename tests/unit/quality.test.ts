@@ -29,10 +29,10 @@ describe("view quality", () => {
     expect(chooseQuality("Intel", 0)).toMatchObject({ restRatio: 1, movingRatio: 1 });
   });
 
-  it("on a software rasteriser: no MSAA, coarse while moving, supersampled at rest", () => {
+  it("on a software rasteriser: no MSAA, coarse while moving, the screen's ratio at rest", () => {
     const q = chooseQuality("SwiftShader", 1);
-    expect(q).toMatchObject({ software: true, antialias: false });
+    expect(q).toMatchObject({ software: true, antialias: false, restRatio: 1 });
     expect(q.movingRatio).toBeLessThan(1);
-    expect(q.restRatio).toBeGreaterThan(1);
+    expect(chooseQuality("llvmpipe", 2).restRatio).toBe(2);
   });
 });

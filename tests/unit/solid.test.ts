@@ -8,11 +8,93 @@ import {
   decodeFrame,
   decodeMesh,
   decodeVoxels,
-  filledCells,
+  closestText,
+  layerCells,
   parityText,
+  voxelLayers,
   voxelFilled,
   type CrossingsAnswer,
+  type VoxelGrid,
 } from "../../web/src/state/solid";
+
+/** An n³ grid with every cell filled, packed as numpy.packbits does. */
+function fullGrid(n: number): VoxelGrid {
+  const bits = new Uint8Array(Math.ceil((n * n * n) / 8)).fill(0xff);
+  return {
+    shape: [n, n, n],
+    bounds: [
+      [0, 0, 0],
+      [1, 1, 1],
+    ],
+    filled: n * n * n,
+    seconds: 0,
+    bits,
+  };
+}
+
+describe("voxel layers", () => {
+  it("draws every cell, by layer, up to the limit", () => {
+    const layers = voxelLayers(fullGrid(4));
+    expect(layers.shellOnly).toBe(false);
+    expect(layers.cells.length / 3).toBe(64);
+    expect([...layers.start]).toEqual([0, 16, 32, 48, 64]);
+    expect(layers.cells.filter((_, n) => n % 3 === 2).every((k, n, ks) => n === 0 || k >= ks[n - 1]!)).toBe(true);
+  });
+
+  it("above the limit only the shell, and a cut layer is drawn whole", () => {
+    const layers = voxelLayers(fullGrid(4), 10);
+    expect(layers.shellOnly).toBe(true);
+    // 64 cells less the 2×2×2 inside.
+    expect(layers.cells.length / 3).toBe(56);
+    expect([...layers.start]).toEqual([0, 16, 28, 40, 56]);
+    expect(layerCells(fullGrid(4), 1).length / 3).toBe(16);
+  });
+});
+
+describe("the voxel actions", () => {
+  const grid = fullGrid(4);
+  it("slice: a whole layer number up to nz, only once there is a grid", () => {
+    const { store, actions } = createApp({ scene: DEFAULT_SCENE, settings: DEFAULT_SETTINGS, problems: [] });
+    expect(actions.setVoxelSlice(2).ok).toBe(false);
+    actions.voxelizing(4);
+    actions.voxelProgress(1, 4);
+    expect(store.solid.value.voxelDone).toBe(0.25);
+    actions.receiveVoxels(grid);
+    expect(store.solid.value.voxelizing).toBeNull();
+    expect(actions.setVoxelSlice(2)).toEqual({ ok: true });
+    expect(store.solid.value.voxelSlice).toBe(2);
+    for (const bad of [-1, 5, 1.5, Number.NaN, "2"]) expect(actions.setVoxelSlice(bad).ok).toBe(false);
+    expect(store.solid.value.voxelSlice).toBe(2);
+    actions.setVoxelSlice(4);
+    expect(store.solid.value.voxelSlice).toBeNull();
+  });
+
+  it("a cancelled voxelization keeps the grid before it", () => {
+    const { store, actions } = createApp({ scene: DEFAULT_SCENE, settings: DEFAULT_SETTINGS, problems: [] });
+    actions.receiveVoxels(grid);
+    actions.voxelizing(64);
+    actions.voxelsCancelled();
+    expect(store.solid.value).toMatchObject({ voxels: grid, voxelizing: null, voxelCancelled: true });
+    actions.voxelProgress(3, 4); // a late note of the cancelled run
+    expect(store.solid.value.voxelDone).toBe(0);
+  });
+});
+
+describe("the distance to the solid", () => {
+  it("says where the nearest point is and signs the distance", () => {
+    const base = {
+      P: [1, 1, 1.5] as [number, number, number],
+      triangle: 7,
+      point: [1, 1, 2] as [number, number, number],
+    };
+    expect(closestText({ ...base, distance: 0.5, signed_distance: -0.5, inside: true, region: "face" })).toBe(
+      "Distance from P to the surface: 0.5 (nearest point inside a face of triangle 7); P is inside: signed distance −0.5.",
+    );
+    expect(closestText({ ...base, distance: 2, signed_distance: 2, inside: false, region: "v3" })).toContain(
+      "at a vertex (v3) of triangle 7); P is outside: signed distance 2.",
+    );
+  });
+});
 
 /** A frame as mesh_web._frame writes it: uint32 LE header length, JSON header, payload. */
 function frame(header: unknown, payload: Uint8Array = new Uint8Array()): ArrayBuffer {
@@ -45,11 +127,9 @@ describe("voxel frames", () => {
     expect(grid.shape).toEqual([2, 2, 3]);
     expect(grid.filled).toBe(3);
     expect(grid.seconds).toBe(0.012);
-    expect(filledCells(grid)).toEqual([
-      [0, 0, 0],
-      [0, 1, 2],
-      [1, 1, 1],
-    ]);
+    // By z layer: k = 0, 1, 2.
+    expect([...voxelLayers(grid).cells]).toEqual([0, 0, 0, 1, 1, 1, 0, 1, 2]);
+    expect([...voxelLayers(grid).start]).toEqual([0, 1, 2, 3]);
     expect(voxelFilled(grid, 0, 1, 2)).toBe(true);
     expect(voxelFilled(grid, 1, 1, 2)).toBe(false);
   });

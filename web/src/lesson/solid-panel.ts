@@ -7,7 +7,7 @@ import type { Actions } from "../state/actions";
 import { formatNumber, formatVec } from "../state/format";
 import type { Vec3 } from "../state/scene";
 import { MESHES, type MeshName } from "../state/settings";
-import { crossingCount, parityText, VOXEL_DEFAULT, VOXEL_MAX, VOXEL_MIN } from "../state/solid";
+import { closestText, crossingCount, parityText, VOXEL_DEFAULT, VOXEL_MAX, VOXEL_MIN } from "../state/solid";
 import type { Store } from "../state/store";
 import type { SolidControls } from "../solver/solid";
 
@@ -80,6 +80,20 @@ export function mountSolidPanel(
   });
   const voxelize = h("button", { type: "button", "data-testid": "voxelize" }, "Voxelize");
   const voxelStatus = h("p", { "data-testid": "voxel-status", class: "solid-status", role: "status" });
+  const voxelBar = h("progress", { "data-testid": "voxel-progress", max: "1", value: "0", hidden: true });
+  const cancel = h("button", { type: "button", "data-testid": "voxel-cancel", hidden: true }, "Cancel");
+  cancel.addEventListener("click", () => controls.cancelVoxelize());
+  const slice = h("input", {
+    type: "range",
+    min: "0",
+    step: "1",
+    "data-testid": "voxel-slice",
+    "aria-label": "Cut the grid at this z layer",
+  });
+  const sliceText = h("span", { class: "solid-slice-text" });
+  const sliceRow = h("label", { class: "solid-row", hidden: true }, "slice ", slice, sliceText);
+  slice.addEventListener("input", () => actions.setVoxelSlice(Number(slice.value)));
+  const nearest = h("p", { "data-testid": "solid-closest", class: "solid-note" });
   voxelize.addEventListener("click", () => {
     const n = Number(voxelN.value);
     if (!Number.isInteger(n) || n < VOXEL_MIN || n > VOXEL_MAX)
@@ -96,6 +110,7 @@ export function mountSolidPanel(
     error,
     own,
     parity,
+    nearest,
     h("div", { class: "solid-scroll" }, table),
     chosen,
     h(
@@ -109,8 +124,10 @@ export function mountSolidPanel(
       "details",
       { class: "solid-details" },
       h("summary", {}, "Voxelize"),
-      h("div", { class: "solid-row" }, h("label", {}, "cells per axis ", voxelN), voxelize),
+      h("div", { class: "solid-row" }, h("label", {}, "cells per axis ", voxelN), voxelize, cancel),
+      voxelBar,
       voxelStatus,
+      sliceRow,
       h(
         "p",
         { class: "solid-note" },
@@ -161,7 +178,19 @@ export function mountSolidPanel(
     root.hidden = !solidMode;
     const { mesh: meshName } = store.settings.value;
     if (select.value !== meshName) select.value = meshName;
-    const { mesh, loading, error: why, crossings, voxels, voxelizing, naive: isNaive } = store.solid.value;
+    const {
+      mesh,
+      loading,
+      error: why,
+      crossings,
+      voxels,
+      voxelizing,
+      voxelDone,
+      voxelCancelled,
+      voxelSlice,
+      closest,
+      naive: isNaive,
+    } = store.solid.value;
     naive.checked = isNaive;
     select.querySelector<HTMLOptionElement>('option[value="file"]')!.disabled = mesh?.name !== "file";
     setText(
@@ -227,14 +256,30 @@ export function mountSolidPanel(
       else chosen.hidden = true;
     }
     voxelize.disabled = !mesh;
+    cancel.hidden = voxelBar.hidden = voxelizing === null;
+    voxelBar.value = voxelDone;
+    const made = voxels
+      ? `${voxels.shape[0]}³ grid: ${voxels.filled.toLocaleString("en-US")} cells inside; Python took ${formatNumber(voxels.seconds * 1000, 3)} ms.`
+      : "";
     setText(
       voxelStatus,
       voxelizing !== null
-        ? `voxelizing… (${voxelizing}³ cells)`
-        : voxels
-          ? `${voxels.shape[0]}³ grid: ${voxels.filled.toLocaleString("en-US")} cells inside; Python took ${formatNumber(voxels.seconds * 1000, 3)} ms.`
-          : "",
+        ? `voxelizing… (${voxelizing}³ cells, ${Math.round(voxelDone * 100)} %)`
+        : voxelCancelled
+          ? `Cancelled.${made ? ` The grid before stays: ${made}` : ""}`
+          : made,
     );
+    sliceRow.hidden = !voxels;
+    if (voxels) {
+      const nz = voxels.shape[2];
+      slice.max = String(nz);
+      const k = voxelSlice ?? nz;
+      if (Number(slice.value) !== k) slice.value = String(k);
+      setText(sliceText, k === nz ? " all layers" : ` cut below z layer ${k} of ${nz}`);
+    }
+    nearest.hidden = !closest;
+    setText(nearest, closest ? closestText(closest) : "");
+    nearest.dataset.signed = closest ? String(closest.signed_distance) : "";
     voxelStatus.dataset.ms = voxels ? String(voxels.seconds * 1000) : "";
   });
   return () => {

@@ -177,7 +177,7 @@ export class SolverClient {
     });
   }
 
-  /** One request outside the channels (test and benchmark hooks: many scenes back to back). */
+  /** One request outside the channels (a cancel; test and benchmark hooks: many scenes back to back). */
   call(request: Request, timeoutMs = this.solveTimeoutMs): Promise<Reply> {
     return new Promise((resolve, reject) => {
       const sent = this.link.send(request, {

@@ -2,7 +2,7 @@
 // newer jobs replace the waiting one, so a drag storm builds no queue and the last job always
 // wins. A job that was in flight when the worker went away is sent again to the next worker.
 // The single solve and the ray fan are two of these.
-import type { Reply, Request, WorkerLink } from "./worker-link";
+import type { Progress, Reply, Request, WorkerLink } from "./worker-link";
 
 export interface LatestWinsOptions<Job> {
   link: WorkerLink;
@@ -11,6 +11,8 @@ export interface LatestWinsOptions<Job> {
   /** The request for a job (made when it is sent, so it can carry transferred buffers). */
   request(job: Job): { request: Request; transfer?: Transferable[] };
   onReply(job: Job, reply: Reply): void;
+  /** How far the job in flight got (long requests only). */
+  onProgress?(job: Job, message: Progress): void;
   timeoutMs: number;
   timeoutWhy: string;
 }
@@ -70,6 +72,7 @@ export class LatestWins<Job> {
           if (this.inFlight === job) this.inFlight = null;
           this.options.onReply(job, reply);
         },
+        onProgress: (message) => this.options.onProgress?.(job, message),
         onGone: () => {
           if (this.inFlight !== job) return;
           this.inFlight = null;

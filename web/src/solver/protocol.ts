@@ -34,16 +34,23 @@ export type ToWorker =
 export type SolidRequest =
   | { type: "mesh-load"; id: number; builtin?: string; bunny?: boolean; stl?: ArrayBuffer }
   | { type: "mesh-crossings"; id: number; P: Scene["P"]; r: Scene["r"] }
-  | { type: "mesh-voxelize"; id: number; n: number };
+  | { type: "mesh-voxelize"; id: number; n: number }
+  | { type: "mesh-closest"; id: number; P: Scene["P"] }
+  /** Stops the voxelization that runs (its answer then says it was cancelled). */
+  | { type: "mesh-cancel"; id: number };
 
 /**
  * "mesh-answer": load's summary JSON and, when it worked, mesh_bytes' frame; "mesh-crossings"
- * answers crossings' JSON; "mesh-voxels" voxelize's frame (transferred).
+ * answers crossings' JSON; "mesh-voxels" voxelize's frame (transferred), made a slab at a time
+ * with "mesh-voxel-progress" after each slab (not an answer: the request still runs).
  */
 export type SolidAnswer =
   | { type: "mesh-answer"; id: number; json: string; buffer: ArrayBuffer | null; ms: number }
   | { type: "mesh-crossings-answer"; id: number; json: string; ms: number }
-  | { type: "mesh-voxels"; id: number; buffer: ArrayBuffer; ms: number };
+  | { type: "mesh-voxels"; id: number; buffer: ArrayBuffer; ms: number }
+  | { type: "mesh-voxel-progress"; id: number; done: number; total: number }
+  | { type: "mesh-closest-answer"; id: number; json: string; ms: number }
+  | { type: "mesh-cancelled"; id: number };
 
 /** A ray fan (mode=fan): N directions as 3N float64, transferred (not copied) to the worker. */
 export interface FanRequest {

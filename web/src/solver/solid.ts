@@ -7,7 +7,15 @@ import type { Actions } from "../state/actions";
 import type { Vec3 } from "../state/scene";
 import { sameVec3 } from "../state/scene";
 import type { MeshName } from "../state/settings";
-import { BUILTIN_PYTHON_NAMES, decodeMesh, decodeVoxels, type CrossingsAnswer, type MeshData } from "../state/solid";
+import {
+  BUILTIN_PYTHON_NAMES,
+  decodeFrame,
+  decodeMesh,
+  decodeVoxels,
+  type CrossingsAnswer,
+  type MeshClosestAnswer,
+  type MeshData,
+} from "../state/solid";
 import type { Store } from "../state/store";
 import type { SolverClient } from "./client";
 
@@ -30,6 +38,8 @@ export interface SolidControls {
   /** Sends the user's STL to Python; a bad file leaves the mesh on screen and says why. */
   openFile(file: File): Promise<void>;
   voxelize(n: number): void;
+  /** Stops the voxelization that runs; the grid before it stays. */
+  cancelVoxelize(): void;
 }
 
 export function connectSolid(store: Store, actions: Actions, client: SolverClient): SolidControls {
@@ -95,9 +105,13 @@ export function connectSolid(store: Store, actions: Actions, client: SolverClien
   const voxels = client.channel<VoxelJob>({
     same: (a, b) => a.n === b.n && a.mesh === b.mesh,
     request: ({ n }) => ({ request: { type: "mesh-voxelize", n } }),
+    onProgress: (job, message) => {
+      if (store.solid.peek().mesh === job.mesh) actions.voxelProgress(message.done, message.total);
+    },
     onReply: (job, reply) => {
       if (reply.type !== "mesh-voxels" || store.solid.peek().mesh !== job.mesh) return;
       try {
+        if (decodeFrame(reply.buffer).header.cancelled === true) return actions.voxelsCancelled();
         actions.receiveVoxels(decodeVoxels(reply.buffer));
       } catch (err) {
         actions.receiveVoxels(null);
@@ -106,6 +120,18 @@ export function connectSolid(store: Store, actions: Actions, client: SolverClien
     },
     timeoutMs: 120_000,
     timeoutWhy: "voxelizing took longer than 120 s",
+  });
+
+  const closest = client.channel<CrossingsJob>({
+    same: (a, b) => a.mesh === b.mesh && sameVec3(a.P, b.P),
+    request: ({ P }) => ({ request: { type: "mesh-closest", P } }),
+    onReply: (job, reply) => {
+      if (reply.type !== "mesh-closest-answer" || store.solid.peek().mesh !== job.mesh) return;
+      const answer = JSON.parse(reply.json) as { ok: boolean; error?: string } & Omit<MeshClosestAnswer, "P">;
+      actions.receiveClosest(answer.ok ? { ...answer, P: job.P } : null);
+    },
+    timeoutMs: 15_000,
+    timeoutWhy: "the nearest point took longer than 15 s",
   });
 
   let lastFile: MeshJob | null = null;
@@ -134,9 +160,11 @@ export function connectSolid(store: Store, actions: Actions, client: SolverClien
     const mesh = store.solid.value.mesh;
     if (mode !== "solid" || !mesh) {
       crossings.cancel();
+      closest.cancel();
       return;
     }
     crossings.request({ P, r, mesh });
+    closest.request({ P, r, mesh });
   });
 
   return {
@@ -148,8 +176,13 @@ export function connectSolid(store: Store, actions: Actions, client: SolverClien
     voxelize(n) {
       const mesh = store.solid.peek().mesh;
       if (!mesh) return;
+      if (store.solid.peek().voxelizing !== null) this.cancelVoxelize();
       actions.voxelizing(n);
       voxels.request({ n, mesh });
+    },
+    cancelVoxelize() {
+      voxels.cancel();
+      void client.call({ type: "mesh-cancel" }).catch(() => {});
     },
   };
 }

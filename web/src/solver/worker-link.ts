@@ -7,12 +7,16 @@ import type { FromWorker, ToWorker, WorkerLike } from "./protocol";
 
 /** A request as a channel writes it: the link adds the id. */
 export type Request = ToWorker extends infer M ? (M extends { id: number } ? Omit<M, "id"> : never) : never;
+/** A note on a request that still runs. */
+export type Progress = Extract<FromWorker, { type: "mesh-voxel-progress" }>;
 /** A reply to a request (it carries the request's id). */
-export type Reply = Extract<FromWorker, { id: number }>;
+export type Reply = Exclude<Extract<FromWorker, { id: number }>, Progress>;
 
 export interface Call {
   /** The worker's reply to this request. */
   onReply(reply: Reply): void;
+  /** A request that runs long said how far it got (the call stays open). */
+  onProgress?(message: Progress): void;
   /** The worker went away (crash, watchdog, restart) before it replied. */
   onGone(why: string): void;
   /** The request is stopped, and the worker restarted, after this long. */
@@ -166,6 +170,9 @@ export class WorkerLink {
         this.fail(message.message);
         return;
       case "pong":
+        return;
+      case "mesh-voxel-progress":
+        this.calls.get(message.id)?.onProgress?.(message);
         return;
       default: {
         const call = this.calls.get(message.id);

@@ -9,7 +9,14 @@ import { isLocked } from "./lock";
 import type { EngineState, Result } from "./result";
 import { checkScenePatch, sameScene, sameVec3, type HandleName, type Scene } from "./scene";
 import { MAX_RAYS, MESHES, sameSettings, type MeshName, type Mode, type Settings, type Theme } from "./settings";
-import { EMPTY_SOLID, type CrossingsAnswer, type MeshData, type SolidState, type VoxelGrid } from "./solid";
+import {
+  EMPTY_SOLID,
+  type CrossingsAnswer,
+  type MeshClosestAnswer,
+  type MeshData,
+  type SolidState,
+  type VoxelGrid,
+} from "./solid";
 import { clampStep, STEP_MODES } from "./steps";
 import type { Store } from "./store";
 
@@ -74,6 +81,13 @@ export interface Actions {
   /** A voxel grid of n cells per axis was asked for (null: none is being made). */
   voxelizing(n: number | null): void;
   receiveVoxels(grid: VoxelGrid | null): void;
+  /** How far the voxel grid being made got (done of total x rows). */
+  voxelProgress(done: number, total: number): void;
+  /** The voxelization stopped at the user's request: the grid before it stays. */
+  voxelsCancelled(): void;
+  /** Draws only the cells with z index below k (null: every cell). */
+  setVoxelSlice(k: unknown): Outcome;
+  receiveClosest(answer: MeshClosestAnswer | null): void;
   /** Count like a naive inclusive test (both triangles of a shared edge). */
   setNaive(naive: boolean): void;
 }
@@ -232,14 +246,38 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     receiveMesh(mesh) {
       batch(() => {
         // A new mesh: the old crossings and voxels answer another solid.
-        patchSolid({ mesh, loading: null, error: null, crossings: null, voxels: null });
+        patchSolid({
+          mesh,
+          loading: null,
+          error: null,
+          crossings: null,
+          closest: null,
+          voxels: null,
+          voxelizing: null,
+          voxelSlice: null,
+        });
         if (mesh.name === "file") writeSettings({ ...settings.peek(), mesh: "file" });
       });
     },
     meshFailed: (error) => patchSolid({ loading: null, error }),
     receiveCrossings: (answer) => patchSolid({ crossings: answer }),
-    voxelizing: (n) => patchSolid({ voxelizing: n }),
-    receiveVoxels: (grid) => patchSolid({ voxels: grid, voxelizing: null }),
+    voxelizing: (n) => patchSolid({ voxelizing: n, voxelDone: 0, voxelCancelled: false }),
+    receiveVoxels: (grid) => patchSolid({ voxels: grid, voxelizing: null, voxelSlice: null }),
+    voxelProgress(done, total) {
+      if (solid.peek().voxelizing === null || !(total > 0)) return;
+      patchSolid({ voxelDone: Math.min(1, Math.max(0, done / total)) });
+    },
+    voxelsCancelled: () => patchSolid({ voxelizing: null, voxelCancelled: true }),
+    setVoxelSlice(k) {
+      const grid = solid.peek().voxels;
+      if (!grid) return refuse("There is no voxel grid to slice yet: voxelize first.");
+      const nz = grid.shape[2];
+      if (k !== null && (typeof k !== "number" || !Number.isInteger(k) || k < 0 || k > nz))
+        return refuse(`The slice must be a whole number from 0 to ${nz}.`);
+      patchSolid({ voxelSlice: k === null || k === nz ? null : k });
+      return { ok: true };
+    },
+    receiveClosest: (answer) => patchSolid({ closest: answer }),
     setNaive: (naive) => patchSolid({ naive }),
   };
 

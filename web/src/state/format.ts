@@ -14,6 +14,10 @@ export function formatNumber(x: number | null | undefined, digits = 4): string {
   return fixed.includes("e") ? String(Number(fixed)) : trimZeros(fixed);
 }
 
+/** formatNumber for reading: with a true minus (−), as in the lecture. */
+export const displayNumber = (x: number | null | undefined, digits = 4): string =>
+  formatNumber(x, digits).replace("-", "−");
+
 function trimZeros(s: string): string {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
 }

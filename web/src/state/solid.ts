@@ -1,6 +1,7 @@
 // Solid mode's data: the mesh Python holds, the ray's crossings with it, and its voxels.
 // Python answers meshes and voxels as framed bytes (raytri.mesh_web: uint32 LE header length,
 // JSON header, payload); decoding them is pure and unit-tested here.
+import { displayNumber } from "./format";
 import type { Vec3 } from "./scene";
 
 /** One crossing of the line P + αr with a triangle of the mesh (raytri.mesh.Crossings). */
@@ -50,6 +51,19 @@ export interface VoxelGrid {
   bits: Uint8Array;
 }
 
+/** The surface point nearest to P (raytri.mesh.MeshClosest.to_dict). */
+export interface MeshClosestAnswer {
+  P: Vec3;
+  triangle: number;
+  point: Vec3;
+  distance: number;
+  /** −distance when P is strictly inside. */
+  signed_distance: number;
+  inside: boolean;
+  /** "face", an edge "e12" … or a vertex "v1" …: the part of the triangle that is nearest. */
+  region: string;
+}
+
 export interface SolidState {
   mesh: MeshData | null;
   /** What is being loaded, or null. */
@@ -60,6 +74,13 @@ export interface SolidState {
   voxels: VoxelGrid | null;
   /** A voxel grid of this many cells per axis is being made. */
   voxelizing: number | null;
+  /** How much of it is made, 0 … 1. */
+  voxelDone: number;
+  /** The last voxelization was cancelled (the grid before it stays). */
+  voxelCancelled: boolean;
+  /** Only the cells with z index below this are drawn (a slice through the grid); null: all. */
+  voxelSlice: number | null;
+  closest: MeshClosestAnswer | null;
   /** Count like the naive inclusive test (every boundary hit counts): for teaching. */
   naive: boolean;
 }
@@ -71,6 +92,10 @@ export const EMPTY_SOLID: SolidState = {
   crossings: null,
   voxels: null,
   voxelizing: null,
+  voxelDone: 0,
+  voxelCancelled: false,
+  voxelSlice: null,
+  closest: null,
   naive: false,
 };
 
@@ -118,18 +143,68 @@ export const voxelFilled = (grid: VoxelGrid, i: number, j: number, k: number): b
   return (grid.bits[bit >> 3]! & (0x80 >> (bit & 7))) !== 0;
 };
 
-/** The indices of every filled cell, in C order (i slowest). */
-export function filledCells(grid: VoxelGrid): [number, number, number][] {
-  const [, ny, nz] = grid.shape;
-  const cells: [number, number, number][] = [];
-  const total = grid.shape[0] * ny * nz;
-  for (let bit = 0; bit < total; bit++) {
-    if ((grid.bits[bit >> 3]! & (0x80 >> (bit & 7))) === 0) continue;
-    const k = bit % nz;
-    const j = Math.floor(bit / nz) % ny;
-    cells.push([Math.floor(bit / (nz * ny)), j, k]);
+/** Above this many filled cells only the grid's outer shell is drawn (and the cut layer). */
+export const ALL_CELLS_UP_TO = 300_000;
+
+/** The cells to draw, ordered by z layer, so a slice below layer k is the first start[k] of them. */
+export interface VoxelLayers {
+  /** (i, j, k) triples. */
+  cells: Int32Array;
+  /** start[k]: how many of the cells lie below layer k (length nz + 1). */
+  start: Int32Array;
+  /** Only the shell: cells with an empty 6-neighbour or on the grid's border. */
+  shellOnly: boolean;
+}
+
+/** The filled cells of `grid` by z layer: all of them, or the shell when there are too many. */
+export function voxelLayers(grid: VoxelGrid, allUpTo = ALL_CELLS_UP_TO): VoxelLayers {
+  const [nx, ny, nz] = grid.shape;
+  const shellOnly = grid.filled > allUpTo;
+  const cells = unpack(grid);
+  const sx = ny * nz;
+  const at = (c: number) => cells[c] === 1;
+  const out: number[] = [];
+  const start = new Int32Array(nz + 1);
+  for (let k = 0; k < nz; k++) {
+    start[k] = out.length / 3;
+    for (let i = 0; i < nx; i++)
+      for (let j = 0; j < ny; j++) {
+        const c = i * sx + j * nz + k;
+        if (!at(c)) continue;
+        const inner =
+          i > 0 &&
+          i < nx - 1 &&
+          j > 0 &&
+          j < ny - 1 &&
+          k > 0 &&
+          k < nz - 1 &&
+          at(c - sx) &&
+          at(c + sx) &&
+          at(c - nz) &&
+          at(c + nz) &&
+          at(c - 1) &&
+          at(c + 1);
+        if (!shellOnly || !inner) out.push(i, j, k);
+      }
   }
+  start[nz] = out.length / 3;
+  return { cells: Int32Array.from(out), start, shellOnly };
+}
+
+/** One byte per cell (1: filled), C order. */
+function unpack(grid: VoxelGrid): Uint8Array {
+  const total = grid.shape[0] * grid.shape[1] * grid.shape[2];
+  const cells = new Uint8Array(total);
+  for (let bit = 0; bit < total; bit++) cells[bit] = (grid.bits[bit >> 3]! >> (7 - (bit & 7))) & 1;
   return cells;
+}
+
+/** Every filled cell of layer k (the cut face of a sliced shell). */
+export function layerCells(grid: VoxelGrid, k: number): Int32Array {
+  const [nx, ny] = grid.shape;
+  const out: number[] = [];
+  for (let i = 0; i < nx; i++) for (let j = 0; j < ny; j++) if (voxelFilled(grid, i, j, k)) out.push(i, j, k);
+  return Int32Array.from(out);
 }
 
 /** The mesh of a framed mesh_bytes answer (float32 positions, then uint32 indices). */
@@ -145,6 +220,18 @@ export function decodeMesh(buffer: ArrayBuffer): { positions: Float32Array; indi
     positions: new Float32Array(bytes.buffer, 0, n * 3),
     indices: new Uint32Array(bytes.buffer, n * 12, m * 3),
   };
+}
+
+/** "The nearest point of the surface is 0.5 from P, on a face; P is inside: signed distance −0.5." */
+export function closestText(answer: MeshClosestAnswer): string {
+  const where =
+    answer.region === "face"
+      ? "inside a face"
+      : answer.region.startsWith("e")
+        ? `on an edge (${answer.region})`
+        : `at a vertex (${answer.region})`;
+  const side = answer.distance === 0 ? "P is on the surface" : answer.inside ? "P is inside" : "P is outside";
+  return `Distance from P to the surface: ${displayNumber(answer.distance)} (nearest point ${where} of triangle ${answer.triangle}); ${side}: signed distance ${displayNumber(answer.signed_distance)}.`;
 }
 
 /** The crossings as the page counts them: Python's rule, or the naive inclusive test. */

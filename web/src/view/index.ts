@@ -93,6 +93,7 @@ export function mountView(
   const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek(), [fan])) : () => {};
 
   const hovered = signal<HandleName | null>(null);
+  let drawnSolid: unknown[] = [];
   let framedMesh: unknown = null;
   const disposers = [
     effect(() => {
@@ -122,13 +123,18 @@ export function mountView(
     // Solid mode: the mesh replaces the triangle; P and r stay draggable.
     effect(() => {
       const solidMode = store.settings.value.mode === "solid";
-      const { mesh, crossings: answer, voxels, naive } = store.solid.value;
+      const { mesh, crossings: answer, voxels, voxelSlice, closest, naive } = store.solid.value;
+      // A progress note or a status changes nothing drawn: no frame (a frame at rest is dear).
+      const drawn = [solidMode, mesh, answer, voxels, voxelSlice, closest, naive];
+      if (drawnSolid.length && drawn.every((x, i) => x === drawnSolid[i])) return;
+      drawnSolid = drawn;
       solid.group.visible = solidMode;
       for (const group of [triangle.group, normal.group]) group.visible = !solidMode;
       for (const name of ["v1", "v2", "v3"] as const) handles.setShown(name, !solidMode);
       solid.setMesh(mesh);
       solid.setCrossings(solidMode ? answer : null, naive);
-      solid.setVoxels(voxels);
+      solid.setVoxels(voxels, voxelSlice);
+      solid.setClosest(solidMode ? closest : null);
       stage.requestRender();
     }),
     // A new mesh is framed whole, with P.

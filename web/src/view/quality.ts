@@ -2,7 +2,9 @@
 // always. With a software rasteriser (SwiftShader, llvmpipe: no GPU, as in VMs, CI and some
 // school PCs) every pixel is drawn by the CPU and each frame is copied back for compositing, so
 // the view skips multisampling, draws at half resolution while something moves (dragging,
-// orbiting) and at twice the resolution once it rests, which smooths edges without MSAA.
+// orbiting) and at the screen's resolution once it rests. Supersampling at rest (2×) smoothed
+// the edges but made every frame at rest — an answer, a typed number, a progress note — cost
+// four times as much: 0.4 s of main thread per frame on a slow 2-core machine.
 
 const SOFTWARE = /SwiftShader|llvmpipe|softpipe|software|Basic Render Driver/i;
 
@@ -23,7 +25,7 @@ export function chooseQuality(renderer: string, devicePixelRatio: number): Quali
   const screen = Math.min(Math.max(devicePixelRatio || 1, 1), 2);
   const software = isSoftwareRenderer(renderer);
   return software
-    ? { renderer, software, antialias: false, restRatio: 2, movingRatio: 0.5 }
+    ? { renderer, software, antialias: false, restRatio: screen, movingRatio: 0.5 }
     : { renderer, software, antialias: true, restRatio: screen, movingRatio: screen };
 }
 

@@ -9,18 +9,29 @@ import {
   EdgesGeometry,
   Group,
   InstancedMesh,
+  Line,
   LineBasicMaterial,
+  LineDashedMaterial,
   LineSegments,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
+  PlaneGeometry,
   SphereGeometry,
   Vector3,
   WireframeGeometry,
 } from "three";
 import type { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
-import { filledCells, type CrossingsAnswer, type MeshData, type VoxelGrid } from "../state/solid";
+import {
+  layerCells,
+  voxelLayers,
+  type CrossingsAnswer,
+  type MeshClosestAnswer,
+  type MeshData,
+  type VoxelGrid,
+  type VoxelLayers,
+} from "../state/solid";
 import { makeLabel } from "./labels";
 import type { Stage } from "./stage";
 import { themed } from "./theme";
@@ -45,16 +56,41 @@ export class SolidView {
   private readonly markGeometry = new SphereGeometry(1, 16, 12);
   private faces: Mesh | null = null;
   private edges: LineSegments | null = null;
+  private readonly sliceMaterial = themed(
+    new MeshBasicMaterial({ transparent: true, opacity: 0.18, side: DoubleSide, depthWrite: false }),
+    { color: "voxel" },
+  );
   private voxels: InstancedMesh | null = null;
+  private layers: VoxelLayers | null = null;
+  private cap: InstancedMesh | null = null;
+  private slicePlane: Mesh | null = null;
+  private shownSlice: number | null | undefined = undefined;
   private shownMesh: MeshData | null = null;
   private shownGrid: VoxelGrid | null = null;
   private marks: { mesh: Mesh; label: CSS2DObject; point: Vector3 }[] = [];
   private readonly marksGroup = new Group();
+  private readonly closestGroup = new Group();
+  private readonly closestPoint = new Vector3();
+  private readonly closestMark = new Mesh(
+    new SphereGeometry(1, 16, 12),
+    themed(new MeshBasicMaterial({ depthTest: false }), { color: "point" }),
+  );
+  private readonly closestLine = new Line(
+    new BufferGeometry().setAttribute("position", new BufferAttribute(new Float32Array(6), 3)),
+    themed(new LineDashedMaterial({ dashSize: 0.08, gapSize: 0.05, depthTest: false }), { color: "point" }),
+  );
+  private readonly closestLabel = makeLabel("nearest", { color: "point", symbol: false, className: "rt-label--ne" });
 
   constructor() {
     this.group.name = "solid";
     this.marksGroup.name = "solid-crossings";
     this.group.add(this.marksGroup);
+    this.closestGroup.name = "solid-closest";
+    this.closestMark.renderOrder = this.closestLine.renderOrder = 12;
+    this.closestLabel.center.set(0, 1);
+    this.closestGroup.add(this.closestLine, this.closestMark, this.closestLabel);
+    this.closestGroup.visible = false;
+    this.group.add(this.closestGroup);
   }
 
   /** Draws `mesh` (only when it changed: a new geometry is built once per mesh). */
@@ -119,41 +155,107 @@ export class SolidView {
     });
   }
 
-  /** Draws the filled cells of `grid` as one InstancedMesh (null: none). */
-  setVoxels(grid: VoxelGrid | null): void {
-    if (grid === this.shownGrid) return;
-    this.shownGrid = grid;
+  /**
+   * Draws the filled cells of `grid` as one InstancedMesh ordered by z layer, so a slice below
+   * layer `slice` (null: none) only changes how many instances are drawn; a sliced shell gets
+   * its cut layer drawn whole, and the cut is shown as a translucent plane.
+   */
+  setVoxels(grid: VoxelGrid | null, slice: number | null = null): void {
+    if (grid !== this.shownGrid) {
+      this.shownGrid = grid;
+      this.removeVoxels();
+      if (grid && grid.filled > 0) {
+        this.layers = voxelLayers(grid);
+        this.voxels = this.instances(grid, this.layers.cells, "voxels");
+        this.group.add(this.voxels);
+      }
+      this.shownSlice = undefined;
+    }
+    if (slice === this.shownSlice) return;
+    this.shownSlice = slice;
+    this.dropCap();
+    if (!grid || !this.voxels || !this.layers) return;
+    const nz = grid.shape[2];
+    const k = slice ?? nz;
+    this.voxels.count = this.layers.start[k]!;
+    if (slice === null) return;
+    if (this.layers.shellOnly && k > 0) {
+      this.cap = this.instances(grid, layerCells(grid, k - 1), "voxel-cap");
+      this.group.add(this.cap);
+    }
+    const [lo, hi] = grid.bounds;
+    const plane = new Mesh(new PlaneGeometry(hi[0] - lo[0], hi[1] - lo[1]), this.sliceMaterial);
+    plane.name = "voxel-slice";
+    plane.position.set((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2] + (k * (hi[2] - lo[2])) / nz);
+    this.slicePlane = plane;
+    this.group.add(plane);
+  }
+
+  private instances(grid: VoxelGrid, cells: Int32Array, name: string): InstancedMesh {
+    const [lo, hi] = grid.bounds;
+    const size = [0, 1, 2].map((a) => (hi[a]! - lo[a]!) / grid.shape[a]!) as [number, number, number];
+    const box = new BoxGeometry(size[0] * 0.9, size[1] * 0.9, size[2] * 0.9);
+    const mesh = new InstancedMesh(box, this.voxelMaterial, cells.length / 3);
+    mesh.name = name;
+    const m = new Matrix4();
+    for (let n = 0; n < cells.length / 3; n++) {
+      const [i, j, k] = [cells[3 * n]!, cells[3 * n + 1]!, cells[3 * n + 2]!];
+      m.makeTranslation(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
+      mesh.setMatrixAt(n, m);
+    }
+    mesh.instanceMatrix.needsUpdate = true;
+    return mesh;
+  }
+
+  private removeVoxels(): void {
+    this.dropCap();
     if (this.voxels) {
       this.group.remove(this.voxels);
       this.voxels.geometry.dispose();
       this.voxels.dispose();
-      this.voxels = null;
     }
-    if (!grid || grid.filled === 0) return;
-    const [lo, hi] = grid.bounds;
-    const size = [0, 1, 2].map((a) => (hi[a]! - lo[a]!) / grid.shape[a]!) as [number, number, number];
-    const cells = filledCells(grid);
-    const box = new BoxGeometry(size[0] * 0.9, size[1] * 0.9, size[2] * 0.9);
-    const voxels = new InstancedMesh(box, this.voxelMaterial, cells.length);
-    voxels.name = "voxels";
-    const m = new Matrix4();
-    cells.forEach(([i, j, k], n) => {
-      m.makeTranslation(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
-      voxels.setMatrixAt(n, m);
-    });
-    voxels.instanceMatrix.needsUpdate = true;
-    this.voxels = voxels;
-    this.group.add(voxels);
+    this.voxels = null;
+    this.layers = null;
+  }
+
+  private dropCap(): void {
+    if (this.cap) {
+      this.group.remove(this.cap);
+      this.cap.geometry.dispose();
+      this.cap.dispose();
+    }
+    if (this.slicePlane) {
+      this.group.remove(this.slicePlane);
+      this.slicePlane.geometry.dispose();
+    }
+    this.cap = null;
+    this.slicePlane = null;
+  }
+
+  /** The surface point nearest to P and the segment from P to it (null: none). */
+  setClosest(answer: MeshClosestAnswer | null): void {
+    this.closestGroup.visible = answer !== null;
+    if (!answer) return;
+    this.closestPoint.copy(new Vector3().fromArray(answer.point));
+    this.closestMark.position.copy(this.closestPoint);
+    this.closestLabel.position.copy(this.closestPoint);
+    const line = this.closestLine.geometry.getAttribute("position") as BufferAttribute;
+    line.setXYZ(0, ...answer.P);
+    line.setXYZ(1, ...answer.point);
+    line.needsUpdate = true;
+    this.closestLine.geometry.computeBoundingSphere();
+    this.closestLine.computeLineDistances();
   }
 
   /** How many voxels are drawn (the page tests read it). */
   get voxelCount(): number {
-    return this.voxels?.count ?? 0;
+    return (this.voxels?.count ?? 0) + (this.cap?.count ?? 0);
   }
 
   layout(stage: Stage): void {
     if (!this.group.visible) return;
     for (const { mesh, point } of this.marks) mesh.scale.setScalar(MARK_PX * stage.worldPerPixelAt(point));
+    if (this.closestGroup.visible) this.closestMark.scale.setScalar(MARK_PX * stage.worldPerPixelAt(this.closestPoint));
   }
 
   dispose(): void {
@@ -161,5 +263,8 @@ export class SolidView {
     this.setCrossings(null, false);
     this.setVoxels(null);
     this.markGeometry.dispose();
+    this.closestMark.geometry.dispose();
+    this.closestLine.geometry.dispose();
+    this.closestLabel.element.remove();
   }
 }
