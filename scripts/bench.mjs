@@ -235,6 +235,35 @@ for (let i = 0; i < 3; i++)
     ),
   );
 
+// Solid mode: the bunny's crossings per drag position (Python's own time in the worker) and the
+// voxel grid at 128³ and 256³ (from the click to the grid on screen, and Python's share).
+await page.goto(`${server.url}#mode=solid&mesh=bunny&P=0,0.1,0&r=0.3,0.2,1`);
+await page.reload();
+await page.waitForFunction(() => window.__raytri.store.solid.value.crossings, undefined, { timeout: 120_000 });
+const crossingsMs = [];
+for (let i = 0; i < 30; i++) {
+  const P = [-0.05 + 0.004 * i, 0.1, 0.01 * (i % 7)];
+  await page.evaluate((P) => window.__raytri.actions.setScene({ P }), P);
+  await page.waitForFunction((x) => window.__raytri.store.solid.value.crossings?.P[0] === x, P[0], { timeout: 60_000 });
+  crossingsMs.push(await page.evaluate(() => window.__raytri.store.solid.value.crossings.seconds * 1000));
+}
+await page.getByText("Voxelize", { exact: true }).first().click();
+const voxels = {};
+for (const n of [128, 256]) {
+  await page.getByTestId("voxel-n").fill(String(n));
+  const t = Date.now();
+  await page.getByTestId("voxelize").click();
+  await page.waitForFunction(
+    (n) => document.querySelector('[data-testid="voxel-status"]')?.textContent?.startsWith(`${n}³ grid`),
+    n,
+    { timeout: 300_000 },
+  );
+  voxels[n] = {
+    wall: Date.now() - t,
+    python: Number(await page.getByTestId("voxel-status").getAttribute("data-ms")),
+  };
+}
+
 await browser.close();
 await server.close();
 
@@ -260,6 +289,11 @@ const figures = {
   leak,
   batch_rays_per_s: Math.round(100_000 / (median(batchMs) / 1000)),
   js_rays_per_s: Math.round(median(js)),
+  bunny_crossings_ms: Number(median(crossingsMs).toFixed(2)),
+  voxelize_128_ms: Math.round(voxels[128].wall),
+  voxelize_128_python_ms: Math.round(voxels[128].python),
+  voxelize_256_ms: Math.round(voxels[256].wall),
+  voxelize_256_python_ms: Math.round(voxels[256].python),
 };
 
 const drawing = quality.software
@@ -299,6 +333,17 @@ const rows = [
     `numpy intersect_many, 100,000 rays in the worker (${median(batchMs).toFixed(0)} ms)`,
   ],
   ["js_rays_per_s", figures.js_rays_per_s, "three.js Ray.intersectTriangle loop, same rays, main thread"],
+  [
+    "bunny_crossings_ms",
+    figures.bunny_crossings_ms,
+    "solid mode: crossings of the ray with the bunny (3,674 triangles), Python in the worker (median of 30 positions of P)",
+  ],
+  [
+    "voxelize_128_ms",
+    figures.voxelize_128_ms,
+    `the bunny at 128³: click → grid on screen (Python ${figures.voxelize_128_python_ms} ms of it)`,
+  ],
+  ["voxelize_256_ms", figures.voxelize_256_ms, `the same at 256³ (Python ${figures.voxelize_256_python_ms} ms)`],
 ];
 console.log(`\nRay–Triangle Lab benchmark — ${machine}\n`);
 console.log("| figure | value | what |\n|---|---:|---|");
