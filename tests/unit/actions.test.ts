@@ -8,6 +8,7 @@ import { parseHash } from "../../web/src/state/hash";
 import { DEFAULT_SCENE, sameScene, type HandleName, type Scene } from "../../web/src/state/scene";
 import { DEFAULT_SETTINGS, type Settings } from "../../web/src/state/settings";
 import { STEP_MODES } from "../../web/src/state/steps";
+import { answerWith } from "./fixtures";
 
 const app = (settings: Partial<Settings> = {}, scene: Scene = DEFAULT_SCENE) =>
   createApp({ scene, settings: { ...DEFAULT_SETTINGS, ...settings }, problems: [] });
@@ -173,5 +174,47 @@ describe("scene arrivals (the view frames on them)", () => {
     expect(n()).toBe(5);
     a.actions.typeHandle("P", [0, 0, 0, 0]);
     expect(n()).toBe(5);
+  });
+});
+
+describe("the exercise's answers go through answerExercise", () => {
+  it("judges against Python's answer for the scene on screen and counts", () => {
+    const a = app({ questions: 2, pass: 0.5 });
+    expect(a.actions.answerExercise("hit").ok).toBe(false); // Python has not answered yet
+    a.actions.receiveResult(answerWith({ status: "inside", behind: false }));
+    expect(a.actions.answerExercise("hit").ok).toBe(true);
+    expect(a.store.exercise.value).toMatchObject({
+      right: 1,
+      asked: 1,
+      last: { question: 1, answer: "hit", expected: "hit", right: true, estimate: null },
+    });
+    expect(a.store.exercise.value.last!.scene).toEqual(a.store.scene.value);
+    expect(a.actions.answerExercise("none", { u: 0.2, v: Number.NaN }).ok).toBe(true);
+    expect(a.store.exercise.value).toMatchObject({ right: 1, asked: 2, last: { right: false, estimate: null } });
+    // The set of 2 is complete: the grade is final.
+    expect(a.actions.answerExercise("hit").ok).toBe(false);
+    expect(a.store.exercise.value.asked).toBe(2);
+  });
+
+  it("refuses an answer to a scene Python has not answered (it trails the scene)", () => {
+    const a = app();
+    a.actions.receiveResult(answerWith());
+    a.actions.setHandle("P", [0.1, 0.1, 1]);
+    expect(a.actions.answerExercise("miss").ok).toBe(false);
+    expect(a.store.exercise.value.asked).toBe(0);
+  });
+
+  it("resumes a kept score only when it is one and fits the set", () => {
+    const a = app({ questions: 3 });
+    expect(a.actions.resumeExercise({ right: 4, asked: 5 }).ok).toBe(false);
+    expect(a.actions.resumeExercise("2/3").ok).toBe(false);
+    expect(a.actions.resumeExercise({ right: 1, asked: 2 }).ok).toBe(true);
+    expect(a.store.exercise.value).toEqual({ right: 1, asked: 2, last: null });
+  });
+
+  it("a link arriving later keeps the course's set and pass mark", () => {
+    const a = app({ scorm: true, questions: 3, pass: 0.6, cases: ["clean-hit"] });
+    a.actions.applyLink(parseHash("#questions=50&pass=0&scorm=0"));
+    expect(a.store.settings.value).toMatchObject({ scorm: true, questions: 3, pass: 0.6, cases: ["clean-hit"] });
   });
 });

@@ -36,6 +36,10 @@ describe("settings in the hash", () => {
       rays: 5000,
       theme: "dark",
       mesh: "cube",
+      scorm: false,
+      questions: null,
+      pass: 0.8,
+      cases: null,
     } satisfies Settings);
   });
 

@@ -45,6 +45,10 @@ mountNotices(byId("notices"), store, actions);
 syncHash(store, actions);
 registerPresenterKeys(store, actions);
 const embed = connectBridge(store, actions);
+// Launched from the SCORM package: the score goes to the course's grade book (its own chunk).
+const gradeBook = store.settings.peek().scorm
+  ? import("./lesson/grade-book").then(({ connectGradeBook }) => connectGradeBook(byId("grade-book"), store, actions))
+  : null;
 registerOffline(byId("update"));
 keepScrollersFocusable(store);
 
@@ -52,6 +56,7 @@ keepScrollersFocusable(store);
 const { mountView } = await viewChunk;
 const view = mountView(byId("stage"), store, actions, { look: theme.look });
 hooks?.add({ view, embed });
+void gradeBook?.then((book) => hooks?.add({ gradeBook: book }));
 
 const { mountPanels } = await panelsChunk;
 mountPanels(

@@ -1,15 +1,17 @@
 // The postMessage bridge to a parent page (when the app runs in an iframe). Sends raytri:ready
-// once Python is ready and raytri:result for every new answer; applies raytri:set and answers
+// once Python is ready, raytri:result for every new answer of Python's and raytri:answer for
+// every answer of the student's to the exercise (read from the store); applies raytri:set and answers
 // raytri:get. With origin=… in the hash only that parent origin is heard and posted to; without
 // it any parent is heard and results go to "*" (they are not secret). Nothing received is ever
 // evaluated: a message is data, validated by messages.ts; a bad one is counted, never thrown.
 import { effect } from "@preact/signals-core";
 import type { Actions } from "../state/actions";
+import type { ExerciseAnswer } from "../state/exercise";
 import type { Result } from "../state/result";
 import { sameScene } from "../state/scene";
 import { NO_PARENT } from "../state/settings";
 import type { Store } from "../state/store";
-import { parseInbound, resultMessage, type Outbound } from "./messages";
+import { answerMessage, parseInbound, resultMessage, type Outbound } from "./messages";
 
 export interface BridgeCounts {
   /** Valid raytri: messages applied. */
@@ -68,6 +70,8 @@ export function connectBridge(store: Store, actions: Actions, win: Window = wind
   win.addEventListener("message", onMessage);
 
   let readySent = false;
+  // The answer on screen at start (none, or a resumed score without one) was not just given.
+  let lastAnswer: ExerciseAnswer | null = store.exercise.peek().last;
   const stops = [
     effect(() => {
       const engine = store.engine.value;
@@ -78,6 +82,13 @@ export function connectBridge(store: Store, actions: Actions, win: Window = wind
     effect(() => {
       const result = store.result.value;
       if (result && result !== lastPosted) postResult(result);
+    }),
+    effect(() => {
+      const exercise = store.exercise.value;
+      if (exercise.last === null || exercise.last === lastAnswer) return;
+      lastAnswer = exercise.last;
+      const message = answerMessage(exercise, store.settings.peek());
+      if (message) post(message);
     }),
   ];
 

@@ -1,7 +1,9 @@
 // The postMessage API's messages (README, "Embedding it"): objects whose `type` begins with
 // "raytri:". Inbound ones are validated here with the hash's rules; pure, so it is unit-tested.
 import type { ClosestPoint, Intersection, Result } from "../state/result";
+import { gradeOf, type ExerciseState, type Guess, type LessonStatus } from "../state/exercise";
 import { checkScenePatch, type HandleName, type Scene, type Vec3 } from "../state/scene";
+import type { Settings } from "../state/settings";
 
 export const PREFIX = "raytri:";
 
@@ -22,7 +24,35 @@ export type Outbound =
       error?: string;
       /** "edited" when the student's edited solver (the Python tab) answered, not the shipped one. */
       solver: "shipped" | "edited";
-    };
+    }
+  | AnswerMessage;
+
+/** Sent for every answer to the exercise: what was asked, what was said, and the score so far. */
+export interface AnswerMessage {
+  type: "raytri:answer";
+  /** 1 for the first question of the session. */
+  question: number;
+  /** The question's scene. */
+  scene: Scene;
+  /** The student's answer, and Python's. */
+  answer: Guess;
+  expected: Guess;
+  right: boolean;
+  /** The harder level's estimate of (u, v), or null. */
+  estimate: { u: number; v: number } | null;
+  score: {
+    right: number;
+    asked: number;
+    /** The set's length (questions=N), or null when it has none. */
+    questions: number | null;
+    /** 0–100, as cmi.core.score.raw. */
+    raw: number;
+    /** The pass mark, a fraction. */
+    pass: number;
+    /** As cmi.core.lesson_status: incomplete until the set is done, then passed or failed. */
+    status: LessonStatus;
+  };
+}
 
 /** ours: not a raytri: message at all (another script's), left alone. bad: ours but malformed. */
 export type Parsed = { message: Inbound } | { ignored: "not ours" } | { ignored: "bad"; reason: string };
@@ -45,4 +75,24 @@ export function resultMessage(result: Result): Outbound {
   return result.ok
     ? { type: "raytri:result", scene: result.scene, result: result.intersect, closest: result.closest, solver }
     : { type: "raytri:result", scene: result.scene, result: null, closest: null, error: result.error, solver };
+}
+
+/** The raytri:answer message for the exercise's latest answer (null before any). */
+export function answerMessage(
+  exercise: ExerciseState,
+  settings: Pick<Settings, "questions" | "cases" | "pass">,
+): AnswerMessage | null {
+  const last = exercise.last;
+  if (!last) return null;
+  const { right, asked, questions, raw, pass, status } = gradeOf(exercise, settings);
+  return {
+    type: "raytri:answer",
+    question: last.question,
+    scene: last.scene,
+    answer: last.answer,
+    expected: last.expected,
+    right: last.right,
+    estimate: last.estimate,
+    score: { right, asked, questions, raw, pass, status },
+  };
 }

@@ -4,8 +4,24 @@
 import { CASES } from "../cases/cases";
 import type { Scene, Vec3 } from "../state/scene";
 import type { Intersection } from "../state/result";
+import type { Settings } from "../state/settings";
 
-export type Guess = "hit" | "miss" | "none";
+export { expectedGuess, type Guess } from "../state/exercise";
+
+/**
+ * The scene of question `asked + 1`: the chosen cases in turn (cases=…, round again if the set is
+ * longer than the list), else a random one.
+ */
+export function sceneFor(
+  settings: Pick<Settings, "cases">,
+  asked: number,
+  random: () => number = Math.random,
+): Scene {
+  const chosen = settings.cases;
+  if (!chosen || chosen.length === 0) return pickScene(random);
+  const name = chosen[asked % chosen.length];
+  return CASES.find((c) => c.name === name)?.scene ?? pickScene(random);
+}
 
 /** A scene for the exercise; `random` in [0, 1) as from Math.random (injectable for tests). */
 export function pickScene(random: () => number = Math.random): Scene {
@@ -29,12 +45,6 @@ export function pickScene(random: () => number = Math.random): Scene {
   const t = random() < 0.15 ? -rand(0.5, 1.5) : rand(1, 2.5);
   const P = vec((i) => q[i]! - t * r[i]!);
   return { v1, v2, v3, P, r };
-}
-
-/** The right answer to "does the ray hit the triangle?", from Python's intersection. */
-export function expectedGuess(x: Pick<Intersection, "status" | "behind">): Guess {
-  if (x.status === "parallel" || x.status === "degenerate") return "none";
-  return x.status === "inside" && !x.behind ? "hit" : "miss";
 }
 
 /** The walkthrough step that explains Python's verdict (indices into STEPS). */

@@ -8,7 +8,8 @@ import type { Store } from "../state/store";
 import { h, setText } from "../ui/dom";
 import type { ViewHandle } from "../view";
 import { STEPS } from "./steps";
-import { expectedGuess, explainingStep, pickScene, type Guess } from "./exercise-pick";
+import { explainingStep, sceneFor, type Guess } from "./exercise-pick";
+import { gradeOf } from "../state/exercise";
 import { readJson, writeItem } from "../offline/storage";
 
 const GUESSES: { guess: Guess; label: string }[] = [
@@ -24,13 +25,7 @@ const SAY: Record<Guess, string> = {
 /** The session's score survives a reload (sessionStorage: this tab only). */
 const SCORE_KEY = "raytri:exercise-score";
 
-/** A stored score, if it is one: whole numbers, 0 ≤ right ≤ asked. */
-export function parseScore(value: unknown): { right: number; asked: number } | null {
-  if (typeof value !== "object" || value === null) return null;
-  const { right, asked } = value as Record<string, unknown>;
-  const count = (n: unknown): n is number => Number.isSafeInteger(n) && (n as number) >= 0;
-  return count(right) && count(asked) && right <= asked ? { right, asked } : null;
-}
+export { parseScore } from "../state/exercise";
 
 /** An estimate of u or v counts when it is this close. */
 const UV_TOLERANCE = 0.15;
@@ -45,7 +40,9 @@ export interface Exercise {
 }
 
 export function mountExercise(root: HTMLElement, store: Store, actions: Actions, view: ViewHandle): Exercise {
-  const score = parseScore(readJson("session", SCORE_KEY)) ?? { right: 0, asked: 0 };
+  // A course's grade book keeps its own record: a package launch starts the set afresh.
+  const scorm = store.settings.peek().scorm;
+  if (!scorm) actions.resumeExercise(readJson("session", SCORE_KEY));
   const active = signal(false);
   const newScene = h("button", { type: "button", class: "ex-new", "data-testid": "exercise-new" }, "New scene");
   const harder = h("input", { type: "checkbox", "data-testid": "exercise-harder" });
@@ -66,6 +63,7 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
     "aria-live": "polite",
   });
   const scoreEl = h("p", { class: "ex-score", "data-testid": "exercise-score", "data-value": "0/0" });
+  const setEl = h("p", { class: "ex-set", "data-testid": "exercise-set", hidden: true });
   root.replaceChildren(
     h("p", { class: "muted" }, "Predict, then check: look at the scene, decide, and Python tells you."),
     h("div", { class: "ex-top" }, newScene, h("label", {}, harder, " harder: estimate u and v")),
@@ -74,21 +72,35 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
     answers,
     reveal,
     scoreEl,
+    setEl,
   );
   root.dataset.testid = "exercise";
 
-  const showScore = () => {
-    scoreEl.dataset.value = `${score.right}/${score.asked}`;
-    setText(scoreEl, `Score this session: ${score.right} of ${score.asked}`);
-  };
-  showScore();
+  const stopScore = effect(() => {
+    const { right, asked } = store.exercise.value;
+    const grade = gradeOf(store.exercise.value, store.settings.value);
+    scoreEl.dataset.value = `${right}/${asked}`;
+    setText(scoreEl, `Score this session: ${right} of ${asked}`);
+    if (!scorm && asked > 0) writeItem("session", SCORE_KEY, JSON.stringify({ right, asked }));
+    setEl.hidden = grade.questions === null;
+    setEl.dataset.status = grade.status;
+    const mark = `pass mark ${Math.round(grade.pass * 100)} %`;
+    setText(
+      setEl,
+      grade.done
+        ? `Set complete: ${right} of ${grade.questions} right, ${grade.status === "passed" ? "passed" : "not passed"} (${mark}).`
+        : `Question ${Math.min(asked + 1, grade.questions ?? 0)} of ${grade.questions} (${mark}).`,
+    );
+    newScene.disabled = grade.done;
+  });
   let asking = false;
   // A click before Python has answered the new scene is kept and answered when it has.
   let pending: Guess | null = null;
 
   function ask(): void {
     pending = null;
-    if (!actions.dealExercise(pickScene()).ok) return; // a page that locks handles: the notice says why
+    if (gradeOf(store.exercise.peek(), store.settings.peek()).done) return stop();
+    if (!actions.dealExercise(sceneFor(store.settings.peek(), store.exercise.peek().asked)).ok) return; // a page that locks handles: the notice says why
     active.value = true;
     asking = true;
     view.showAnswer(false);
@@ -107,28 +119,27 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
       setText(question, "Asking Python…");
       return;
     }
+    const gu = uIn.value.trim() === "" ? NaN : Number(uIn.value);
+    const gv = vIn.value.trim() === "" ? NaN : Number(vIn.value);
+    const estimate = harder.checked && Number.isFinite(gu) && Number.isFinite(gv) ? { u: gu, v: gv } : null;
+    // The store judges and counts it; what is shown below is read back from there.
+    if (!actions.answerExercise(guess, estimate).ok) return;
+    const last = store.exercise.peek().last!;
     pending = null;
     asking = false;
     const x = result.intersect;
-    const expected = expectedGuess(x);
-    const right = guess === expected;
-    score.asked++;
-    if (right) score.right++;
-    showScore();
-    writeItem("session", SCORE_KEY, JSON.stringify(score));
+    const { expected, right } = last;
     const lines = [`${right ? "Right" : "Not quite"}: Python says ${SAY[expected]}.`];
     if (x.alpha !== null && x.u !== null && x.v !== null) {
       lines.push(`α = ${showNumber(x.alpha)}, u = ${showNumber(x.u)}, v = ${showNumber(x.v)}.`);
       if (harder.checked) {
-        const gu = uIn.value.trim() === "" ? NaN : Number(uIn.value);
-        const gv = vIn.value.trim() === "" ? NaN : Number(vIn.value);
-        if (!Number.isFinite(gu) || !Number.isFinite(gv)) lines.push("You gave no estimate of u and v.");
+        if (last.estimate === null) lines.push("You gave no estimate of u and v.");
         else {
-          const du = Math.abs(gu - x.u);
-          const dv = Math.abs(gv - x.v);
+          const du = Math.abs(last.estimate.u - x.u);
+          const dv = Math.abs(last.estimate.v - x.v);
           const close = du <= UV_TOLERANCE && dv <= UV_TOLERANCE;
           lines.push(
-            `Your (u, v) = (${showNumber(gu)}, ${showNumber(gv)}): ${close ? "close" : "off"}. ` +
+            `Your (u, v) = (${showNumber(last.estimate.u)}, ${showNumber(last.estimate.v)}): ${close ? "close" : "off"}. ` +
               `Off by ${showNumber(du, 2)} in u and ${showNumber(dv, 2)} in v; within ±${UV_TOLERANCE} counts as close.`,
           );
         }
@@ -176,6 +187,7 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
       stop();
       stopClass();
       stopPending();
+      stopScore();
       root.replaceChildren();
     },
   };

@@ -4,6 +4,7 @@
 import { effect, signal } from "@preact/signals-core";
 import { h } from "../ui/dom";
 import type { Actions } from "../state/actions";
+import { questionCount } from "../state/exercise";
 import type { Store } from "../state/store";
 
 export const TABS = [
@@ -23,8 +24,16 @@ export interface TabsOptions {
 }
 
 export function mountTabs(root: HTMLElement, store: Store, actions: Actions, options: TabsOptions): () => void {
+  const start = store.settings.value;
+  // An exercise set (a course's package, questions=N, cases=…) opens on its first question.
   const open = signal<TabName | null>(
-    store.settings.value.step !== null ? "walkthrough" : store.settings.value.preset ? "gallery" : null,
+    start.step !== null
+      ? "walkthrough"
+      : start.scorm || questionCount(start) !== null
+        ? "exercise"
+        : start.preset
+          ? "gallery"
+          : null,
   );
   const buttons = TABS.map(({ name, label }) => {
     const b = h(

@@ -6,6 +6,16 @@ import { batch, computed, effect, signal } from "@preact/signals-core";
 import type { FanResult } from "./fan";
 import type { ParsedHash } from "./hash";
 import { isLocked } from "./lock";
+import {
+  EMPTY_EXERCISE,
+  expectedGuess,
+  GUESSES,
+  gradeOf,
+  parseScore,
+  questionCount,
+  type ExerciseState,
+  type Guess,
+} from "./exercise";
 import type { EngineState, Result } from "./result";
 import { checkScenePatch, sameScene, sameVec3, type HandleName, type Scene } from "./scene";
 import { MAX_RAYS, MESHES, sameSettings, type MeshName, type Mode, type Settings, type Theme } from "./settings";
@@ -41,6 +51,14 @@ export interface Actions {
   openCase(c: CaseScene): Outcome;
   /** A new hidden scene for the exercise (ray mode, walkthrough closed). */
   dealExercise(scene: Scene): Outcome;
+  /**
+   * The student's answer to the exercise's question: judged here against Python's answer for the
+   * scene on screen, and counted. Refused while Python has not answered that scene, or when the
+   * set (questions=N) is already complete.
+   */
+  answerExercise(guess: Guess, estimate?: { u: number; v: number } | null): Outcome;
+  /** A score kept from earlier in this session (sessionStorage), if it is one and fits the set. */
+  resumeExercise(saved: unknown): Outcome;
   /** A link that arrived after start (a pasted hash, back/forward). */
   applyLink(parsed: ParsedHash): void;
   setMode(mode: Mode): void;
@@ -114,6 +132,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
   const solid = signal<SolidState>(EMPTY_SOLID);
   const patchSolid = (patch: Partial<SolidState>) => (solid.value = { ...solid.peek(), ...patch });
   const sceneArrivals = signal(0);
+  const exercise = signal<ExerciseState>(EMPTY_EXERCISE);
   const current = computed(() => result.value !== null && sameScene(result.value.scene, scene.value));
   const fanCurrent = computed(
     () => fan.value !== null && sameScene(fan.value.scene, scene.value) && fan.value.count === settings.value.rays,
@@ -177,13 +196,41 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
         return outcome;
       });
     },
+    answerExercise(guess, estimate = null) {
+      if (!GUESSES.includes(guess)) return refuse("That is not an answer to the question.", false);
+      const answer = result.peek();
+      if (!answer?.ok || !current.peek()) return refuse("Python has not answered this scene yet.", false);
+      const before = exercise.peek();
+      if (gradeOf(before, settings.peek()).done) return refuse("Every question of this set is answered.", false);
+      const given =
+        estimate !== null && Number.isFinite(estimate.u) && Number.isFinite(estimate.v) ? estimate : null;
+      const expected = expectedGuess(answer.intersect);
+      const right = guess === expected;
+      exercise.value = {
+        right: before.right + (right ? 1 : 0),
+        asked: before.asked + 1,
+        last: { question: before.asked + 1, scene: answer.scene, answer: guess, expected, right, estimate: given },
+      };
+      return { ok: true };
+    },
+    resumeExercise(saved) {
+      const score = parseScore(saved);
+      const questions = questionCount(settings.peek());
+      if (!score || (questions !== null && score.asked > questions))
+        return refuse("The kept score does not fit this exercise.", false);
+      exercise.value = { ...score, last: null };
+      return { ok: true };
+    },
     applyLink(parsed) {
       batch(() => {
         notices.value = parsed.problems.slice(0, MAX_NOTICES);
         arrived(apply(parsed.scene, "link", "the link's scene"));
-        // What the embedding page chose at start (locks, the parent's origin, embed) stays.
-        const { lock, origin, embed } = settings.peek();
-        writeSettings(withStep({ ...parsed.settings, lock, origin, embed }, parsed.settings.step));
+        // What the embedding page or the course chose at start (locks, the parent's origin, embed,
+        // the exercise set and its pass mark) stays.
+        const { lock, origin, embed, scorm, questions, pass, cases } = settings.peek();
+        writeSettings(
+          withStep({ ...parsed.settings, lock, origin, embed, scorm, questions, pass, cases }, parsed.settings.step),
+        );
       });
     },
     setMode(mode) {
@@ -273,6 +320,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     fanCurrent,
     sceneArrivals,
     solid,
+    exercise,
   };
   return {
     store,

@@ -2,6 +2,17 @@
 // shown (presenter, embedded, locked handles). They live in the hash with the scene
 // (#…&mode=distance&step=3&present=1) and are validated here, once.
 import { HANDLE_NAMES, type HandleName } from "./scene";
+// The gallery's case names, for cases=… (read directly, as state/hash.ts does for preset=…).
+import CASE_DATA from "../cases/cases.json";
+
+/** The cases an exercise set may ask about: the gallery's ray cases. */
+export const EXERCISE_CASES: readonly string[] = (CASE_DATA as { name: string; mode: string }[])
+  .filter((c) => c.mode === "ray")
+  .map((c) => c.name);
+/** The longest exercise set (questions=N). */
+export const MAX_QUESTIONS = 100;
+/** The pass mark when the link names none: 80 % of the set. */
+export const DEFAULT_PASS = 0.8;
 
 export const MODES = ["ray", "distance", "fan", "solid"] as const;
 export type Mode = (typeof MODES)[number];
@@ -58,6 +69,14 @@ export interface Settings {
   theme: Theme | null;
   /** The mesh of solid mode; "file" means the user's own STL (which no link can carry). */
   mesh: MeshName;
+  /** Launched from a SCORM package (scorm=1, set by its manifest): report to the course's grade book. */
+  scorm: boolean;
+  /** How many questions the exercise set has (null: no end, unless `cases` gives one per case). */
+  questions: number | null;
+  /** The pass mark of the set, as a fraction (pass=0.8 is 80 %). */
+  pass: number;
+  /** The exercise asks about these gallery cases in turn instead of random scenes (null: random). */
+  cases: readonly string[] | null;
 }
 
 export const DEFAULT_SETTINGS: Settings = {
@@ -72,6 +91,10 @@ export const DEFAULT_SETTINGS: Settings = {
   rays: 1000,
   theme: null,
   mesh: "cube",
+  scorm: false,
+  questions: null,
+  pass: DEFAULT_PASS,
+  cases: null,
 };
 
 export const SETTING_KEYS = Object.keys(DEFAULT_SETTINGS) as (keyof Settings)[];
@@ -136,6 +159,23 @@ const PARSERS: { [K in keyof Settings]: Parser<K> } = {
   rays: integer(1, MAX_RAYS),
   theme: oneOf(THEMES),
   mesh: oneOf(MESHES),
+  scorm: flag,
+  questions: integer(1, MAX_QUESTIONS),
+  pass: (raw) => {
+    // A fraction (0.8) or a percentage (80%): teachers write both.
+    const percent = raw.trim().endsWith("%");
+    const n = Number(percent ? raw.trim().slice(0, -1) : raw) / (percent ? 100 : 1);
+    return raw.trim() !== "" && Number.isFinite(n) && n >= 0 && n <= 1
+      ? ok(n)
+      : fail("is not a pass mark from 0 to 1 (such as 0.8) or a percentage (80%)");
+  },
+  cases: (raw) => {
+    const names = list(raw);
+    const bad = names.find((n) => !EXERCISE_CASES.includes(n));
+    if (names.length === 0 || bad !== undefined)
+      return fail(`is not a list of the exercise's cases (${EXERCISE_CASES.join(", ")})`);
+    return ok(names);
+  },
 };
 
 /** Reads the settings from the hash's parameters; every unusable value is named in `problems`. */

@@ -3,6 +3,7 @@
 // that no other module writes one), so every change passes its validation and lock checks.
 import type { ReadonlySignal } from "@preact/signals-core";
 import type { FanResult } from "./fan";
+import type { ExerciseState } from "./exercise";
 import type { EngineState, Result } from "./result";
 import type { HandleName, Scene } from "./scene";
 import type { Settings } from "./settings";
@@ -34,4 +35,6 @@ export interface Store {
    * exercise, the embedding page); drags and arrow keys leave it. The view frames on each.
    */
   readonly sceneArrivals: ReadonlySignal<number>;
+  /** The exercise's score so far and its latest answer (actions.answerExercise). */
+  readonly exercise: ReadonlySignal<ExerciseState>;
 }
