@@ -45,8 +45,7 @@ export function buildScorm({
   const files = [...walk(dist)];
   /** @type {Record<string, [Uint8Array, { level: 0 | 6 }]>} */
   const entries = {};
-  for (const file of files)
-    entries[file] = [readFileSync(join(dist, file)), { level: STORED.test(file) ? 0 : 6 }];
+  for (const file of files) entries[file] = [readFileSync(join(dist, file)), { level: STORED.test(file) ? 0 : 6 }];
   mkdirSync(out, { recursive: true });
   const written = [];
   for (const version of versions) {

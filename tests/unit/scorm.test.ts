@@ -31,7 +31,11 @@ describe("the score", () => {
 
   it("without a set: out of those asked, and never complete", () => {
     expect(gradeOf({ right: 0, asked: 0 }, set(null))).toMatchObject({ raw: 0, status: "incomplete", done: false });
-    expect(gradeOf({ right: 3, asked: 4 }, set(null))).toMatchObject({ raw: 75, status: "incomplete", questions: null });
+    expect(gradeOf({ right: 3, asked: 4 }, set(null))).toMatchObject({
+      raw: 75,
+      status: "incomplete",
+      questions: null,
+    });
   });
 
   it("a list of cases is a set of that many questions, asked in turn", () => {
@@ -168,7 +172,13 @@ describe("the package's manifest", () => {
   });
 
   it("2004: the pass mark as the objective's minimum measure", () => {
-    const xml = manifest({ version: "2004", title: "Lab", parameters: launchParameters({ pass: 0.6 }), pass: 0.6, files });
+    const xml = manifest({
+      version: "2004",
+      title: "Lab",
+      parameters: launchParameters({ pass: 0.6 }),
+      pass: 0.6,
+      files,
+    });
     expect(xml).toContain("<schemaversion>2004 4th Edition</schemaversion>");
     expect(xml).toContain("<imsss:minNormalizedMeasure>0.6</imsss:minNormalizedMeasure>");
     expect(attr(xml, "resource", "adlcp:scormType")).toBe("sco");

@@ -12,11 +12,7 @@ export { expectedGuess, type Guess } from "../state/exercise";
  * The scene of question `asked + 1`: the chosen cases in turn (cases=…, round again if the set is
  * longer than the list), else a random one.
  */
-export function sceneFor(
-  settings: Pick<Settings, "cases">,
-  asked: number,
-  random: () => number = Math.random,
-): Scene {
+export function sceneFor(settings: Pick<Settings, "cases">, asked: number, random: () => number = Math.random): Scene {
   const chosen = settings.cases;
   if (!chosen || chosen.length === 0) return pickScene(random);
   const name = chosen[asked % chosen.length];

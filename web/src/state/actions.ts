@@ -202,8 +202,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
       if (!answer?.ok || !current.peek()) return refuse("Python has not answered this scene yet.", false);
       const before = exercise.peek();
       if (gradeOf(before, settings.peek()).done) return refuse("Every question of this set is answered.", false);
-      const given =
-        estimate !== null && Number.isFinite(estimate.u) && Number.isFinite(estimate.v) ? estimate : null;
+      const given = estimate !== null && Number.isFinite(estimate.u) && Number.isFinite(estimate.v) ? estimate : null;
       const expected = expectedGuess(answer.intersect);
       const right = guess === expected;
       exercise.value = {

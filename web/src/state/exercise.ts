@@ -67,7 +67,10 @@ export interface Grade {
   done: boolean;
 }
 
-export function gradeOf(state: Pick<ExerciseState, "right" | "asked">, settings: Pick<Settings, "questions" | "cases" | "pass">): Grade {
+export function gradeOf(
+  state: Pick<ExerciseState, "right" | "asked">,
+  settings: Pick<Settings, "questions" | "cases" | "pass">,
+): Grade {
   const questions = questionCount(settings);
   const { right, asked } = state;
   const out = questions ?? asked;
