@@ -125,7 +125,7 @@ test("in an LMS (SCORM 1.2): three answers put the score and the status in the r
   await expect(frame.getByTestId("grade-book")).toHaveAttribute("data-state", "reporting");
   expect(await cmi(page, "core.lesson_status")).toBe("incomplete"); // the wrapper's start of an attempt
   // The package opens on the exercise, with its first question already dealt.
-  await expect(frame.getByTestId("exercise-set")).toHaveText("Question 1 of 3 (pass mark 60 %).");
+  await expect(frame.getByTestId("exercise-set")).toHaveText("Set of 3: 0 answered so far (pass mark 60 %).");
 
   // 1: right, with a click.
   await frame.getByTestId(`guess-${await rightGuess(frame)}`).click();

@@ -89,7 +89,7 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
       setEl,
       grade.done
         ? `Set complete: ${right} of ${grade.questions} right, ${grade.status === "passed" ? "passed" : "not passed"} (${mark}).`
-        : `Question ${Math.min(asked + 1, grade.questions ?? 0)} of ${grade.questions} (${mark}).`,
+        : `Set of ${grade.questions}: ${asked} answered so far (${mark}).`,
     );
     newScene.disabled = grade.done;
   });
