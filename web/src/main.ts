@@ -49,7 +49,9 @@ const embed = connectBridge(store, actions);
 const gradeBook = store.settings.peek().scorm
   ? import("./lesson/grade-book").then(({ connectGradeBook }) => connectGradeBook(byId("grade-book"), store, actions))
   : null;
-registerOffline(byId("update"));
+// Not in a SCORM package: an LMS serves each upload under a new path, and every one would
+// install its own 18 MB offline copy on each student's device.
+if (!store.settings.peek().scorm) registerOffline(byId("update"));
 keepScrollersFocusable(store);
 
 // Then the view: the scene is draggable while Python is still loading.
