@@ -88,3 +88,34 @@ test("the harder level asks for u and v and says how close the estimate was", as
   );
   await expect(page.getByTestId("exercise-score")).toHaveAttribute("data-value", "1/1");
 });
+
+test("a chosen set: cases=… asks those cases in turn, and the score is final after the last", async ({ page }) => {
+  await openApp(page, "#cases=parallel,edge-hit&pass=50%25");
+  // The set opens the exercise tab on its first question, the first case.
+  await expect(page.getByTestId("exercise-set")).toHaveText("Set of 2: 0 answered so far (pass mark 50 %).");
+  await expect.poll(async () => (await currentScene(page)).r).toEqual([1, 0, 0]); // parallel: r along e12
+  await settledScene(page);
+  expect(await pythonGuess(page)).toBe("none");
+  await page.getByTestId("guess-none").click();
+  await expect(page.getByTestId("exercise-reveal")).toHaveAttribute("data-right", "true");
+  await page.getByTestId("exercise-new").click();
+  await settledScene(page);
+  expect((await currentScene(page)).P).toEqual([1, 1, 1]); // edge-hit
+  const right = await pythonGuess(page);
+  await page.getByTestId(`guess-${right === "hit" ? "miss" : "hit"}`).click();
+  await expect(page.getByTestId("exercise-score")).toHaveAttribute("data-value", "1/2");
+  await expect(page.getByTestId("exercise-set")).toHaveText("Set complete: 1 of 2 right, passed (pass mark 50 %).");
+  await expect(page.getByTestId("exercise-new")).toBeDisabled();
+});
+
+test("a bad set value is named in a notice and the exercise goes on without it", async ({ page }) => {
+  await openApp(page, "#questions=0&cases=distance-face");
+  await expect(page.getByTestId("notices")).toContainText(
+    "questions “0” is not a whole number from 1 to 100; ignored.",
+  );
+  await expect(page.getByTestId("notices")).toContainText(
+    "cases “distance-face” is not a list of the exercise's cases",
+  );
+  await page.getByTestId("tab-exercise").click();
+  await expect(page.getByTestId("exercise-set")).toBeHidden();
+});

@@ -28,6 +28,8 @@ const HOST = `<!doctype html>
   });
   if (query.get("api") === "1.2") window.API = new Scorm12API({ logLevel: 5 });
   if (query.get("api") === "2004") window.API_1484_11 = new Scorm2004API({ logLevel: 5 });
+  // An attempt the learner left unfinished: the LMS hands its suspend_data back at launch.
+  if (query.get("resume")) (window.API || window.API_1484_11).cmi.suspend_data = query.get("resume");
   // What an LMS does with the package: parse the manifest, launch the default organization's item.
   fetch("package/imsmanifest.xml").then((r) => r.text()).then((text) => {
     const doc = new DOMParser().parseFromString(text, "application/xml");
@@ -178,20 +180,27 @@ test("in an LMS (SCORM 1.2): three answers put the score and the status in the r
   expect(await cmi(page, "core.lesson_status")).toBe("passed");
 });
 
-test("in an LMS (SCORM 2004): completion and success are reported apart", async ({ page }) => {
+test("in an LMS (SCORM 2004): a resumed attempt goes on; completion and success are reported apart", async ({
+  page,
+}) => {
   test.setTimeout(300_000);
-  const frame = await launch(page, "?api=2004");
+  // One question was answered (wrongly) before the learner left.
+  const frame = await launch(page, `?api=2004&resume=${encodeURIComponent('{"right":0,"asked":1}')}`);
   await expect(frame.getByTestId("grade-book")).toHaveText("Reporting to your course");
   await expect(frame.getByTestId("grade-book")).toHaveAttribute("data-version", "2004");
-  for (let i = 0; i < 3; i++) {
-    if (i > 0) await frame.getByTestId("exercise-new").click();
-    const right = await rightGuess(frame);
-    await frame.getByTestId(`guess-${i === 0 ? right : wrongOf(right)}`).click();
-    await expect(frame.getByTestId("exercise-score")).toHaveAttribute("data-value", `1/${i + 1}`);
-  }
+  await expect(frame.getByTestId("exercise-score")).toHaveAttribute("data-value", "0/1");
+  await expect(frame.getByTestId("exercise-set")).toHaveText("Set of 3: 1 answered so far (pass mark 60 %).");
+  await frame.getByTestId(`guess-${await rightGuess(frame)}`).click();
+  await expect(frame.getByTestId("exercise-score")).toHaveAttribute("data-value", "1/2");
   await expect.poll(() => cmi(page, "score.raw")).toBe("33.33");
-  expect(await cmi(page, "completion_status")).toBe("completed");
+  expect(await cmi(page, "completion_status")).toBe("incomplete");
+  await frame.getByTestId("exercise-new").click();
+  await frame.getByTestId(`guess-${wrongOf(await rightGuess(frame))}`).click();
+  await expect(frame.getByTestId("exercise-score")).toHaveAttribute("data-value", "1/3");
+  await expect.poll(() => cmi(page, "completion_status")).toBe("completed");
   expect(await cmi(page, "success_status")).toBe("failed");
+  expect(await cmi(page, "score.raw")).toBe("33.33");
+  expect(await cmi(page, "score.scaled")).toBe("0.3333");
 });
 
 test("without an LMS the package still works and says it is not reporting", async ({ page }) => {
