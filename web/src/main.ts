@@ -45,13 +45,20 @@ mountNotices(byId("notices"), store, actions);
 syncHash(store, actions);
 registerPresenterKeys(store, actions);
 const embed = connectBridge(store, actions);
-registerOffline(byId("update"));
+// Launched from the SCORM package: the score goes to the course's grade book (its own chunk).
+const gradeBook = store.settings.peek().scorm
+  ? import("./lesson/grade-book").then(({ connectGradeBook }) => connectGradeBook(byId("grade-book"), store, actions))
+  : null;
+// Not in a SCORM package: an LMS serves each upload under a new path, and every one would
+// install its own 18 MB offline copy on each student's device.
+if (!store.settings.peek().scorm) registerOffline(byId("update"));
 keepScrollersFocusable(store);
 
 // Then the view: the scene is draggable while Python is still loading.
 const { mountView } = await viewChunk;
 const view = mountView(byId("stage"), store, actions, { look: theme.look });
 hooks?.add({ view, embed });
+void gradeBook?.then((book) => hooks?.add({ gradeBook: book }));
 
 const { mountPanels } = await panelsChunk;
 mountPanels(
