@@ -38,6 +38,8 @@ import { themed } from "./theme";
 
 /** Meshes up to this many faces show every triangle's edges; larger ones only their creases. */
 const ALL_EDGES_UP_TO = 4000;
+/** Finding creases takes the main thread about a second per million faces: larger meshes get none. */
+const CREASES_UP_TO = 200_000;
 const MARK_PX = 6;
 const BEHIND_OPACITY = 0.3;
 
@@ -111,11 +113,13 @@ export class SolidView {
     this.faces = new Mesh(geometry, this.faceMaterial);
     this.faces.name = "solid-faces";
     this.faces.renderOrder = 2;
-    const lines =
-      mesh.indices.length / 3 <= ALL_EDGES_UP_TO ? new WireframeGeometry(geometry) : new EdgesGeometry(geometry, 20);
+    this.group.add(this.faces);
+    const faces = mesh.indices.length / 3;
+    if (faces > CREASES_UP_TO) return;
+    const lines = faces <= ALL_EDGES_UP_TO ? new WireframeGeometry(geometry) : new EdgesGeometry(geometry, 20);
     this.edges = new LineSegments(lines, this.edgeMaterial);
     this.edges.name = "solid-edges";
-    this.group.add(this.faces, this.edges);
+    this.group.add(this.edges);
   }
 
   /** Marks Python's crossings in α order; `naive` marks every boundary hit as counted. */
