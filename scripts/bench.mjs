@@ -264,6 +264,57 @@ for (const n of [128, 256]) {
   };
 }
 
+// A 1,000,000-triangle binary STL (a UV sphere) opened by the file picker and voxelized at 64³:
+// the longest main-thread task meanwhile says whether the page froze.
+function sphereStl(rings, segments) {
+  const count = 2 * segments * (rings - 1);
+  const out = Buffer.alloc(84 + 50 * count);
+  out.writeUInt32LE(count, 80);
+  const at = (i, j) => {
+    const t = (Math.PI * i) / rings;
+    const p = (2 * Math.PI * (j % segments)) / segments;
+    return [Math.sin(t) * Math.cos(p), Math.sin(t) * Math.sin(p), Math.cos(t)];
+  };
+  let o = 84;
+  const facet = (a, b, c) => {
+    o += 12; // normal 0 0 0
+    for (const v of [a, b, c]) for (const x of v) (out.writeFloatLE(x, o), (o += 4));
+    o += 2;
+  };
+  for (let j = 0; j < segments; j++) facet(at(0, 0), at(1, j), at(1, j + 1));
+  for (let i = 1; i < rings - 1; i++)
+    for (let j = 0; j < segments; j++) {
+      facet(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      facet(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  for (let j = 0; j < segments; j++) facet(at(rings - 1, j), at(rings, 0), at(rings - 1, j + 1));
+  return out.subarray(0, o);
+}
+const bigStl = sphereStl(501, 1000);
+const bigFaces = bigStl.readUInt32LE(80);
+await page.evaluate(() => {
+  window.__longest = 0;
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) window.__longest = Math.max(window.__longest, e.duration);
+  }).observe({ type: "longtask" });
+});
+const bigStart = Date.now();
+await page.getByTestId("solid-file").setInputFiles({ name: "sphere.stl", mimeType: "model/stl", buffer: bigStl });
+await page.waitForFunction((m) => window.__raytri.store.solid.value.mesh?.indices.length === 3 * m, bigFaces, {
+  timeout: 300_000,
+});
+const bigOpenMs = Date.now() - bigStart;
+await page.getByTestId("voxel-n").fill("64");
+const bigVoxStart = Date.now();
+await page.getByTestId("voxelize").click();
+await page.waitForFunction(
+  () => document.querySelector('[data-testid="voxel-status"]')?.textContent?.startsWith("64³ grid"),
+  undefined,
+  { timeout: 300_000 },
+);
+const bigVoxMs = Date.now() - bigVoxStart;
+const bigLongestMs = await page.evaluate(() => window.__longest);
+
 await browser.close();
 await server.close();
 
@@ -294,6 +345,9 @@ const figures = {
   voxelize_128_python_ms: Math.round(voxels[128].python),
   voxelize_256_ms: Math.round(voxels[256].wall),
   voxelize_256_python_ms: Math.round(voxels[256].python),
+  stl_1m_open_ms: bigOpenMs,
+  stl_1m_voxelize_64_ms: bigVoxMs,
+  stl_1m_longest_task_ms: Math.round(bigLongestMs),
 };
 
 const drawing = quality.software
@@ -344,6 +398,17 @@ const rows = [
     `the bunny at 128³: click → grid on screen (Python ${figures.voxelize_128_python_ms} ms of it)`,
   ],
   ["voxelize_256_ms", figures.voxelize_256_ms, `the same at 256³ (Python ${figures.voxelize_256_python_ms} ms)`],
+  [
+    "stl_1m_open_ms",
+    figures.stl_1m_open_ms,
+    `a ${bigFaces.toLocaleString("en-US")}-triangle binary STL: picker → mesh on screen`,
+  ],
+  ["stl_1m_voxelize_64_ms", figures.stl_1m_voxelize_64_ms, "that mesh voxelized at 64³: click → grid on screen"],
+  [
+    "stl_1m_longest_task_ms",
+    figures.stl_1m_longest_task_ms,
+    "the longest main-thread task meanwhile (the page's worst freeze)",
+  ],
 ];
 console.log(`\nRay–Triangle Lab benchmark — ${machine}\n`);
 console.log("| figure | value | what |\n|---|---:|---|");
