@@ -128,3 +128,26 @@ test("at N = 10,000 dragging stays interactive and the fan follows the last scen
   await settledFan(page, 10_000);
   expect((await checkFan(page)).wrong).toBe(0);
 });
+
+test("the fan from the mode switch, and its cone narrowed by keyboard: more of it hits", async ({ page }) => {
+  await openApp(page, "#P=0.5,0.5,1.5&r=0,0,-1");
+  await page.getByTestId("mode-fan").click();
+  await expect(page.getByTestId("mode-fan")).toHaveAttribute("aria-pressed", "true");
+  await settledFan(page, 1000);
+  await expect(page.getByTestId("fan-cone-text")).toContainText("(fitted to the triangle)");
+  const fitted = await legendCounts(page);
+  const slider = page.getByTestId("fan-cone");
+  await slider.focus();
+  await page.keyboard.press("Home"); // 1°: a thin cone straight down onto (0.5, 0.5), inside
+  await expect(page.getByTestId("fan-cone-text")).toHaveText(" 1°");
+  await expect(page).toHaveURL(/cone=1(&|$)/);
+  await settledFan(page, 1000);
+  const thin = await legendCounts(page);
+  expect(thin.inside).toBe(1000);
+  expect(fitted.inside).toBeLessThan(1000);
+  expect(await checkFan(page)).toMatchObject({ wrong: 0 });
+  await page.getByTestId("fan-cone-auto").click();
+  await expect(page.getByTestId("fan-cone-text")).toContainText("(fitted to the triangle)");
+  await settledFan(page, 1000);
+  expect(await legendCounts(page)).toEqual(fitted);
+});

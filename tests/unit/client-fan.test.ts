@@ -43,11 +43,11 @@ afterEach(() => vi.useRealTimers());
 describe("SolverClient ray fans", () => {
   it("waits for ready, keeps one fan in flight, and the latest request wins", () => {
     const t = setup();
-    t.client.fan({ scene: at(1), count: 10 });
+    t.client.fan({ scene: at(1), count: 10, cone: null });
     expect(t.worker().of("fan")).toHaveLength(0);
     t.ready();
     expect(t.worker().of("fan")).toHaveLength(1);
-    for (let x = 2; x <= 50; x++) t.client.fan({ scene: at(x), count: 10 });
+    for (let x = 2; x <= 50; x++) t.client.fan({ scene: at(x), count: 10, cone: null });
     expect(t.worker().of("fan")).toHaveLength(1);
     t.worker().answerFan();
     expect(t.fans.map((f) => f.scene.P[0])).toEqual([1]);
@@ -61,7 +61,7 @@ describe("SolverClient ray fans", () => {
   it("transfers the directions' buffer instead of copying it", () => {
     const t = setup();
     t.ready();
-    t.client.fan({ scene: at(1), count: 7 });
+    t.client.fan({ scene: at(1), count: 7, cone: null });
     const i = t.worker().sent.findIndex((m) => m.type === "fan");
     const message = t.worker().sent[i] as Extract<ToWorker, { type: "fan" }>;
     expect(message.directions.length).toBe(21);
@@ -71,7 +71,7 @@ describe("SolverClient ray fans", () => {
   it("re-sends an unanswered fan to the new worker after a restart", () => {
     const t = setup();
     t.ready();
-    t.client.fan({ scene: at(3), count: 5 });
+    t.client.fan({ scene: at(3), count: 5, cone: null });
     vi.advanceTimersByTime(2500); // fan timeout: the worker is replaced
     expect(t.workers).toHaveLength(2);
     expect(t.workers[0]!.terminated).toBe(true);
@@ -86,7 +86,7 @@ describe("SolverClient ray fans", () => {
 
   it("sends nothing more once fan mode ends", () => {
     const t = setup();
-    t.client.fan({ scene: at(1), count: 5 });
+    t.client.fan({ scene: at(1), count: 5, cone: null });
     t.client.fan(null);
     t.ready();
     expect(t.worker().of("fan")).toHaveLength(0);
@@ -125,7 +125,7 @@ describe("SolverClient heartbeat", () => {
     const t = setup(100);
     t.ready();
     vi.advanceTimersByTime(100);
-    t.client.fan({ scene: at(1), count: 3 });
+    t.client.fan({ scene: at(1), count: 3, cone: null });
     t.worker().answerFan();
     vi.advanceTimersByTime(250);
     expect(t.workers).toHaveLength(1);

@@ -31,6 +31,20 @@ describe("fanRays", () => {
     expect(spread).toBeLessThanOrEqual(3);
   });
 
+  it("a chosen half-angle: the widest ray is that far from r", () => {
+    const rays = fanRays(DEFAULT_SCENE, 2000, 10);
+    const lr = Math.hypot(...DEFAULT_SCENE.r);
+    const axis = DEFAULT_SCENE.r.map((x) => x / lr);
+    let widest = 0;
+    for (let k = 0; k < 2000; k++) {
+      const d = rays.subarray(3 * k, 3 * k + 3);
+      const along = dot(d, axis);
+      widest = Math.max(widest, Math.atan2(Math.sqrt(Math.max(0, dot(d, d) - along * along)), along));
+    }
+    expect((widest * 180) / Math.PI).toBeLessThanOrEqual(10 + 1e-9);
+    expect((widest * 180) / Math.PI).toBeGreaterThan(9.9);
+  });
+
   it("opens as wide as allowed when a vertex is behind P", () => {
     const scene = { ...DEFAULT_SCENE, P: [0, 0, 1] as const, r: [1, 0, 0] as const };
     expect(coneSpread(scene, [1, 0, 0])).toBe(3);

@@ -21,7 +21,7 @@ describe("settings in the hash", () => {
   it("reads every setting", () => {
     const { settings, problems } = parse(
       "#mode=distance&step=4&present=1&embed=true&lock=v1,v2,v3&origin=https://lms.example.edu/course/1" +
-        "&panels=verdict,solution&preset=vertex-hit&rays=5000&theme=dark",
+        "&panels=verdict,solution&preset=vertex-hit&rays=5000&cone=30&theme=dark",
     );
     expect(problems).toEqual([]);
     expect(settings).toEqual({
@@ -34,6 +34,7 @@ describe("settings in the hash", () => {
       panels: ["verdict", "solution"],
       preset: "vertex-hit",
       rays: 5000,
+      cone: 30,
       theme: "dark",
       mesh: "cube",
       scorm: false,
@@ -55,15 +56,16 @@ describe("settings in the hash", () => {
   });
 
   it("round-trips through the hash, writing only what differs from the defaults", () => {
-    const settings: Settings = { ...DEFAULT_SETTINGS, mode: "fan", step: 0, lock: ["P"], rays: 100000 };
+    const settings: Settings = { ...DEFAULT_SETTINGS, mode: "fan", step: 0, lock: ["P"], rays: 100000, cone: 12 };
     const hash = toHash(DEFAULT_SCENE, settings);
-    expect(hash).toMatch(/&mode=fan&step=1&lock=P&rays=100000$/); // the first step, as shown
+    expect(hash).toMatch(/&mode=fan&step=1&lock=P&rays=100000&cone=12$/); // the first step, as shown
     expect(parse(hash).settings).toEqual(settings);
   });
 
   it.each([
     ["mode=walk", "mode “walk” is not one of ray, distance, fan, solid; ignored."],
     ["step=0", "step “0” is not a whole number from 1 to 100; ignored."],
+    ["cone=90", "cone “90” is not a whole number from 1 to 85; ignored."],
     ["step=-1", "step “-1” is not a whole number from 1 to 100; ignored."],
     ["step=2.5", "step “2.5” is not a whole number"],
     ["present=yes", "present “yes” is not 1 or 0"],

@@ -1,6 +1,5 @@
-// The mode switch: one ray P + αr, the distance from P to the triangle (r = n̂), or a ray
-// through a solid mesh.
-// Writes settings.mode (mode=distance in the hash); "fan" belongs to another feature.
+// The mode switch: one ray P + αr, the distance from P to the triangle (r = n̂), a fan of rays
+// from P, or a ray through a solid mesh. Writes settings.mode (mode=… in the link).
 import { effect } from "@preact/signals-core";
 import { h } from "../ui/dom";
 import type { Actions } from "../state/actions";
@@ -9,6 +8,7 @@ import type { Store } from "../state/store";
 const CHOICES = [
   { mode: "ray", label: "Ray crossing" },
   { mode: "distance", label: "Distance from P" },
+  { mode: "fan", label: "Ray fan" },
   { mode: "solid", label: "Solid (mesh)" },
 ] as const;
 

@@ -34,6 +34,8 @@ export interface SolverClientOptions {
 export interface FanJob {
   scene: Scene;
   count: number;
+  /** The cone half-angle in degrees (null: fitted to the triangle). */
+  cone: number | null;
 }
 
 /** How a request to run edited solver files ended. */
@@ -103,17 +105,17 @@ export class SolverClient {
     });
     this.fans = new LatestWins<FanJob>({
       link: this.link,
-      same: (a, b) => a.count === b.count && sameScene(a.scene, b.scene),
+      same: (a, b) => a.count === b.count && a.cone === b.cone && sameScene(a.scene, b.scene),
       // The rays are made when the request is sent, so a request survives a worker restart.
       request: (job) => {
-        const directions = fanRays(job.scene, job.count);
+        const directions = fanRays(job.scene, job.count, job.cone);
         return { request: { type: "fan", scene: job.scene, directions }, transfer: [directions.buffer] };
       },
       onReply: (job, reply) => {
         if (reply.type !== "fan-answer") return;
         if (!reply.buffer) return options.onFanError?.(job, reply.error ?? "Python could not solve the fan");
         try {
-          options.onFan?.(decodeFan(reply.buffer, reply.count, job.scene, reply.ms));
+          options.onFan?.(decodeFan(reply.buffer, reply.count, job.scene, reply.ms, job.cone));
         } catch (err) {
           options.onFanError?.(job, String(err));
         }

@@ -18,7 +18,16 @@ import {
 } from "./exercise";
 import type { EngineState, Result } from "./result";
 import { checkScenePatch, sameScene, sameVec3, type HandleName, type Scene } from "./scene";
-import { MAX_RAYS, MESHES, sameSettings, type MeshName, type Mode, type Settings, type Theme } from "./settings";
+import {
+  MAX_CONE,
+  MAX_RAYS,
+  MESHES,
+  sameSettings,
+  type MeshName,
+  type Mode,
+  type Settings,
+  type Theme,
+} from "./settings";
 import {
   EMPTY_SOLID,
   type CrossingsAnswer,
@@ -73,6 +82,8 @@ export interface Actions {
   goToStep(n: number): void;
   closeWalkthrough(): void;
   setRays(n: unknown): Outcome;
+  /** The fan's cone half-angle in whole degrees (1 … 85), or null to fit it to the triangle. */
+  setCone(degrees: unknown): Outcome;
   togglePresent(): void;
   setTheme(theme: Theme | null): void;
   /** A drag of `name` begins; refused (with a notice) when the handle is locked. */
@@ -149,7 +160,11 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
   const exercise = signal<ExerciseState>(EMPTY_EXERCISE);
   const current = computed(() => result.value !== null && sameScene(result.value.scene, scene.value));
   const fanCurrent = computed(
-    () => fan.value !== null && sameScene(fan.value.scene, scene.value) && fan.value.count === settings.value.rays,
+    () =>
+      fan.value !== null &&
+      sameScene(fan.value.scene, scene.value) &&
+      fan.value.count === settings.value.rays &&
+      fan.value.cone === settings.value.cone,
   );
   let dragStart: Scene | null = null;
 
@@ -255,6 +270,15 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
       if (typeof n !== "number" || !Number.isInteger(n) || n < 1 || n > MAX_RAYS)
         return refuse(`Rays N must be a whole number from 1 to ${MAX_RAYS.toLocaleString("en-US")}.`);
       writeSettings({ ...settings.peek(), rays: n });
+      return { ok: true };
+    },
+    setCone(degrees) {
+      if (
+        degrees !== null &&
+        (typeof degrees !== "number" || !Number.isInteger(degrees) || degrees < 1 || degrees > MAX_CONE)
+      )
+        return refuse(`The cone's half-angle must be a whole number of degrees from 1 to ${MAX_CONE}.`);
+      writeSettings({ ...settings.peek(), cone: degrees as number | null });
       return { ok: true };
     },
     togglePresent: () => writeSettings({ ...settings.peek(), present: !settings.peek().present }),

@@ -10,6 +10,8 @@ export interface FanResult {
   /** The scene these rays were shot in (compare with store.scene to know if it is current). */
   scene: Scene;
   count: number;
+  /** The cone half-angle it was shot with (null: fitted to the triangle). */
+  cone: number | null;
   alpha: Float64Array;
   u: Float64Array;
   v: Float64Array;
@@ -31,15 +33,16 @@ const MIN_SPREAD = 0.05;
 const MAX_SPREAD = 3;
 
 /**
- * N directions as 3N float64: a cone around r (a Vogel spiral on the disc at distance |r|),
- * wide enough to cover the triangle as seen from P, so the fan shows hits and every kind of miss.
+ * N directions as 3N float64: a cone around r (a Vogel spiral on the disc at distance |r|) of
+ * half-angle `cone` degrees, or by default wide enough to cover the triangle as seen from P, so
+ * the fan shows hits and every kind of miss.
  */
-export function fanRays(scene: Scene, count: number): Float64Array {
+export function fanRays(scene: Scene, count: number, cone: number | null = null): Float64Array {
   const { r } = scene;
   const length = Math.hypot(...r);
   const axis = r.map((x) => x / length) as unknown as Vec3;
   const [e1, e2] = perpendiculars(axis);
-  const spread = coneSpread(scene, axis);
+  const spread = cone === null ? coneSpread(scene, axis) : Math.tan((cone * Math.PI) / 180);
   const out = new Float64Array(count * 3);
   for (let k = 0; k < count; k++) {
     const radius = spread * Math.sqrt((k + 0.5) / count);
@@ -82,7 +85,13 @@ function normalize(a: Vec3): Vec3 {
 }
 
 /** Read raytri.fan.layout(N): α u v float64, point float32 ×3, code and behind uint8. */
-export function decodeFan(buffer: ArrayBuffer, count: number, scene: Scene, ms: number): FanResult {
+export function decodeFan(
+  buffer: ArrayBuffer,
+  count: number,
+  scene: Scene,
+  ms: number,
+  cone: number | null = null,
+): FanResult {
   if (buffer.byteLength !== 38 * count)
     throw new Error(`the fan answer has ${buffer.byteLength} bytes, not ${38 * count}`);
   const code = new Uint8Array(buffer, 36 * count, count);
@@ -91,6 +100,7 @@ export function decodeFan(buffer: ArrayBuffer, count: number, scene: Scene, ms: 
   return {
     scene,
     count,
+    cone,
     alpha: new Float64Array(buffer, 0, count),
     u: new Float64Array(buffer, 8 * count, count),
     v: new Float64Array(buffer, 16 * count, count),

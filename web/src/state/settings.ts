@@ -45,6 +45,8 @@ export const NO_PARENT = "none";
 
 /** The largest ray fan (mode=fan). */
 export const MAX_RAYS = 100_000;
+/** The widest cone of the fan, its half-angle in degrees. */
+export const MAX_CONE = 85;
 
 export interface Settings {
   /** ray: one ray P + αr; distance: point-to-triangle distance (r = n̂); fan: many rays from P; solid: a ray through a mesh. */
@@ -65,6 +67,8 @@ export interface Settings {
   preset: string | null;
   /** The number of rays in the fan (mode=fan). */
   rays: number;
+  /** The fan's cone half-angle in degrees, or null to fit the triangle as seen from P. */
+  cone: number | null;
   /** A theme chosen by the user, or null to follow prefers-color-scheme. */
   theme: Theme | null;
   /** The mesh of solid mode; "file" means the user's own STL (which no link can carry). */
@@ -89,6 +93,7 @@ export const DEFAULT_SETTINGS: Settings = {
   panels: null,
   preset: null,
   rays: 1000,
+  cone: null,
   theme: null,
   mesh: "cube",
   scorm: false,
@@ -157,6 +162,7 @@ const PARSERS: { [K in keyof Settings]: Parser<K> } = {
   },
   preset: (raw) => (/^[a-z0-9-]{1,40}$/.test(raw) ? ok(raw) : fail("is not a case name")),
   rays: integer(1, MAX_RAYS),
+  cone: integer(1, MAX_CONE),
   theme: oneOf(THEMES),
   mesh: oneOf(MESHES),
   scorm: flag,

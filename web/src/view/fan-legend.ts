@@ -2,8 +2,9 @@
 // of rays, and the number of rays N (1 … 100,000, kept in the hash as rays=N).
 // Plain DOM, text through textContent only.
 import { effect } from "@preact/signals-core";
-import { FAN_CODES, type FanCode } from "../state/fan";
-import { MAX_RAYS } from "../state/settings";
+import { coneSpread, FAN_CODES, type FanCode } from "../state/fan";
+import { MAX_CONE, MAX_RAYS } from "../state/settings";
+import type { Vec3 } from "../state/scene";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import { cssVar } from "../state/palette";
@@ -16,6 +17,11 @@ const ROWS: { code: FanCode; text: string; testid: string }[] = [
   { code: "u + v > 1", text: "miss: u + v > 1", testid: "sum-above-one" },
   { code: "parallel", text: "parallel to the plane", testid: "parallel" },
 ];
+
+const unit = (r: Vec3): Vec3 => {
+  const length = Math.hypot(...r);
+  return [r[0] / length, r[1] / length, r[2] / length];
+};
 
 export function mountFanLegend(root: HTMLElement, store: Store, actions: Actions): () => void {
   const box = document.createElement("div");
@@ -37,6 +43,29 @@ export function mountFanLegend(root: HTMLElement, store: Store, actions: Actions
     const n = Math.round(Number(input.value));
     if (!actions.setRays(n).ok) input.value = String(store.settings.peek().rays);
   });
+
+  // The cone: fitted to the triangle (auto), or a half-angle the user picks.
+  const coneRow = document.createElement("div");
+  coneRow.className = "rt-fan-cone";
+  const coneLabel = document.createElement("label");
+  coneLabel.append("Cone ½-angle ");
+  const cone = document.createElement("input");
+  cone.type = "range";
+  cone.min = "1";
+  cone.max = String(MAX_CONE);
+  cone.step = "1";
+  cone.dataset.testid = "fan-cone";
+  coneLabel.append(cone);
+  const coneText = document.createElement("span");
+  coneText.dataset.testid = "fan-cone-text";
+  const auto = document.createElement("button");
+  auto.type = "button";
+  auto.textContent = "fit";
+  auto.title = "Fit the cone to the triangle as seen from P";
+  auto.dataset.testid = "fan-cone-auto";
+  cone.addEventListener("input", () => actions.setCone(Number(cone.value)));
+  auto.addEventListener("click", () => actions.setCone(null));
+  coneRow.append(coneLabel, coneText, auto);
 
   const list = document.createElement("ul");
   const counts = new Map<FanCode, HTMLElement>();
@@ -62,13 +91,19 @@ export function mountFanLegend(root: HTMLElement, store: Store, actions: Actions
   note.textContent = "faint: crossing behind P";
   const time = document.createElement("p");
   time.className = "rt-fan-note";
-  box.append(label, list, note, time);
+  box.append(label, coneRow, list, note, time);
   root.append(box);
 
   const stop = effect(() => {
     const on = store.settings.value.mode === "fan";
     box.hidden = !on;
-    if (document.activeElement !== input) input.value = String(store.settings.value.rays);
+    const { rays, cone: degrees } = store.settings.value;
+    const scene = store.scene.value;
+    if (document.activeElement !== input) input.value = String(rays);
+    const fitted = (Math.atan(coneSpread(scene, unit(scene.r))) * 180) / Math.PI;
+    if (document.activeElement !== cone) cone.value = String(Math.round(degrees ?? fitted));
+    coneText.textContent = degrees === null ? ` ${Math.round(fitted)}° (fitted to the triangle)` : ` ${degrees}°`;
+    auto.disabled = degrees === null;
     const fan = store.fan.value;
     const current = store.fanCurrent.value;
     box.dataset.current = String(current);
