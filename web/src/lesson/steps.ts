@@ -34,8 +34,8 @@ export interface Step {
   mode: Exclude<Mode, "fan">;
   /** The step's equation with Python's numbers, or a symbolic one while there is no answer. */
   tex: (answer: Answer | null) => string;
-  /** An optional action the step offers (swap two vertices to flip n). */
-  action?: "swap";
+  /** An optional action the step offers: swap two vertices to flip n, or load its examples. */
+  action?: "swap" | "distance-cases";
 }
 
 const V = (i: 1 | 2 | 3) => SYM[`v${i}`];
@@ -176,9 +176,10 @@ export const STEPS: readonly Step[] = [
   },
   {
     title: "Distance to the triangle, step 3",
-    text: "If the foot lies outside the triangle, find which point of the triangle is the closest: on an edge or at a vertex. The distance is the length from P to it.",
+    text: "If the foot lies outside the triangle, find which point of the triangle is the closest: on an edge or at a vertex. Project the foot onto each edge's line and clamp the projection to the edge (t = (foot − a)·(b − a)/|b − a|², kept within 0 … 1); the nearest of those points is the closest. The shaded plane shows the seven regions that decide it: the face, a strip outside each edge, a wedge outside each vertex. The distance is the length from P to the closest point; only when the foot is inside is it |α| (with |n̂| = 1, α measures length along the normal).",
     focus: ["P", "p"],
     mode: "distance",
+    action: "distance-cases",
     tex: (a) => {
       const c = a?.closest;
       if (!c || !c.closest || c.distance === null) return "d = |\\vec{P} - \\vec{p}_{\\text{closest}}|";

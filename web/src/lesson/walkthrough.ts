@@ -10,6 +10,7 @@ import type { Actions } from "../state/actions";
 import { lessonKeysEnabled } from "../state/settings";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
+import { findCase } from "../cases/cases";
 import { STEPS, clampStep } from "./steps";
 
 /** The colour of a symbol in the text: the same as in the equation and the 3D view. */
@@ -39,6 +40,21 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     { type: "button", class: "wt-action", "data-testid": "swap-vertices", hidden: true },
     "Swap v2 and v3 (n flips)",
   );
+  const example = (name: string, label: string) => {
+    const b = h("button", { type: "button", class: "wt-action", "data-testid": `step-case-${name}` }, label);
+    b.addEventListener("click", () => {
+      const c = findCase(name);
+      if (c) actions.openCase(c, true);
+    });
+    return b;
+  };
+  const distanceCases = h(
+    "div",
+    { class: "wt-actions", hidden: true },
+    example("distance-face", "Foot inside"),
+    example("distance-edge", "Closest on an edge"),
+    example("distance-vertex", "Closest at a vertex"),
+  );
   const dots = h("ol", { class: "wt-dots", "aria-label": "Steps" });
   const dotButtons = STEPS.map((s, i) => {
     const b = h("button", { type: "button", title: s.title, "aria-label": `Step ${i + 1}: ${s.title}` });
@@ -51,6 +67,7 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     text,
     tex.el,
     swap,
+    distanceCases,
     h("div", { class: "wt-nav" }, prev, dots, next),
   );
   root.dataset.testid = "walkthrough";
@@ -89,6 +106,7 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     setText(title, s.title);
     text.replaceChildren(...colouredText(s.text));
     swap.hidden = s.action !== "swap";
+    distanceCases.hidden = s.action !== "distance-cases";
     prev.disabled = i === 0;
     next.disabled = i === STEPS.length - 1;
     dotButtons.forEach((b, j) => b.setAttribute("aria-current", String(j === i)));

@@ -64,7 +64,8 @@ export interface Actions {
   /** One typed coordinate (or a whole typed handle): like setHandle, and the view frames it. */
   typeHandle(name: HandleName, value: unknown): Outcome;
   swapV2V3(): Outcome;
-  openCase(c: CaseScene): Outcome;
+  /** Opens a case; the walkthrough closes unless `keepStep` (a step that shows its own examples). */
+  openCase(c: CaseScene, keepStep?: boolean): Outcome;
   /** A new hidden scene for the exercise (ray mode, walkthrough closed). */
   dealExercise(scene: Scene): Outcome;
   /**
@@ -211,10 +212,11 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
       const s = scene.peek();
       return apply({ v2: s.v3, v3: s.v2 }, "user", "swapping v2 and v3");
     },
-    openCase(c) {
+    openCase(c, keepStep = false) {
       return batch(() => {
         const outcome = arrived(apply(c.scene, "user", `the case “${c.title}”`));
-        if (outcome.ok) writeSettings({ ...settings.peek(), mode: c.mode, preset: c.name, step: null });
+        const step = keepStep ? settings.peek().step : null;
+        if (outcome.ok) writeSettings({ ...settings.peek(), mode: c.mode, preset: c.name, step });
         return outcome;
       });
     },

@@ -18,6 +18,7 @@ import { RayView } from "./ray";
 import type { Quality } from "./quality";
 import { createStage } from "./stage";
 import { DistanceView } from "./distance";
+import { RegionsView } from "./regions";
 import { TriangleView } from "./triangle";
 import { applyLook, type ViewLook } from "./theme";
 import type { ReadonlySignal } from "@preact/signals-core";
@@ -41,6 +42,8 @@ export interface ViewHandle {
   capture(): { canvas: HTMLCanvasElement; root: HTMLElement };
   /** How finely this machine draws (software renderers draw coarser while something moves). */
   readonly quality: Quality;
+  /** Distance mode: the region of the plane drawn stronger (Python's "face", "e12", …, "v3"), or null. */
+  distanceRegion(): string | null;
   /** Solid mode: how many voxels are drawn (one InstancedMesh). */
   voxelCount(): number;
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
@@ -72,10 +75,11 @@ export function mountView(
   const handles = new HandlesView();
   const guide = new DragGuide();
   const distance = new DistanceView();
+  const regions = new RegionsView();
   const fan = new FanView();
   stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
-  stage.scene.add(distance.group);
+  stage.scene.add(distance.group, regions.group);
   const solid = new SolidView();
   stage.scene.add(solid.group);
   const answerShown = signal(true);
@@ -109,6 +113,7 @@ export function mountView(
       // Distance mode: the ray is r = n̂ (drawn from Python's foot), not the scene's r.
       const distanceMode = store.settings.value.mode === "distance";
       distance.update(store.result.value, distanceMode && answerShown.value);
+      regions.update(store.result.value, distanceMode && answerShown.value);
       ray.showDirection(!distanceMode);
       handles.setShown("r", !distanceMode);
       const solidMode = store.settings.value.mode === "solid";
@@ -272,6 +277,7 @@ export function mountView(
       stage.root.dataset.focus = names.join(" ");
     },
     voxelCount: () => solid.voxelCount,
+    distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;
     },
