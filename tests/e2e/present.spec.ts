@@ -1,4 +1,5 @@
 // Presenter mode by keyboard alone: P toggles it, F goes fullscreen, Tab reaches every control.
+import AxeBuilder from "@axe-core/playwright";
 import { expect, test } from "./test";
 import { openApp, pageErrors, settledScene } from "./app";
 
@@ -130,3 +131,37 @@ test("a presentation clicker steps the walkthrough in presenter mode: PageDown/P
   await expect(html(page)).toHaveAttribute("data-present", "");
   await page.screenshot({ path: test.info().outputPath("present-walkthrough-1920x1080.png") });
 });
+
+for (const [width, height] of [
+  [1920, 1080],
+  [1280, 720],
+] as const) {
+  test(`presenter mode at ${width}×${height}: AAA contrast, and the step, the verdict and the inset on one screen`, async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width, height });
+    await openApp(page, "#present=1&step=10");
+    await settledScene(page);
+    await page.waitForTimeout(400); // the stale-answer fade
+    // axe computes each text's contrast from the page's own colours: 7:1 in the contrast theme.
+    const { violations } = await new AxeBuilder({ page }).withRules(["color-contrast-enhanced"]).analyze();
+    expect(violations.flatMap((v) => v.nodes.map((n) => `${n.target.join(" ")}: ${n.any[0]?.message}`))).toEqual([]);
+    const layout = await page.evaluate(() => {
+      const bottom = (selector: string) => document.querySelector(selector)!.getBoundingClientRect().bottom;
+      const inset = document.querySelector('[data-panel="uv-inset"]')!;
+      const svg = inset.querySelector("svg")!;
+      const scale = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
+      const px = (e: Element) => parseFloat(getComputedStyle(e).fontSize);
+      const sizes = [
+        ...[...inset.querySelectorAll("text")].map((e) => px(e) * scale),
+        ...[...inset.querySelectorAll("h2, p, span")].filter((e) => e.textContent?.trim()).map(px),
+      ];
+      return {
+        bottoms: ['[data-testid="walkthrough"]', '[data-panel="verdict"]', '[data-panel="uv-inset"]'].map(bottom),
+        smallest: Math.min(...sizes),
+      };
+    });
+    for (const b of layout.bottoms) expect(b).toBeLessThanOrEqual(height);
+    if (height === 1080) expect(layout.smallest).toBeGreaterThanOrEqual(24);
+  });
+}
