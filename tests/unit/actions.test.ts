@@ -175,3 +175,117 @@ describe("scene arrivals (the view frames on them)", () => {
     expect(n()).toBe(5);
   });
 });
+
+describe("undo and redo", () => {
+  const moved = (a: ReturnType<typeof app>) => a.store.scene.value;
+
+  it("a drag is one step, whatever its moves; Escape leaves nothing to undo", () => {
+    const a = app();
+    a.actions.startDrag("v2");
+    for (let x = 2.1; x < 3; x += 0.1) a.actions.setHandle("v2", [x, 0, 0]);
+    a.actions.endDrag();
+    expect(a.store.history.value).toEqual({ undo: "dragging v2", redo: null });
+    expect(a.actions.undo().ok).toBe(true);
+    expect(moved(a)).toEqual(DEFAULT_SCENE);
+    expect(a.actions.undo()).toMatchObject({ ok: false });
+    expect(a.actions.redo().ok).toBe(true);
+    expect(moved(a).v2[0]).toBeGreaterThan(2.8);
+    const b = app();
+    b.actions.startDrag("P");
+    b.actions.setHandle("P", [1, 1, 1]);
+    b.actions.cancelDrag();
+    expect(b.store.history.value.undo).toBeNull();
+  });
+
+  it("typed coordinates, swaps, cases, the page's scenes and links each record one step", () => {
+    const a = app();
+    a.actions.typeHandle("P", [0.2, 0.2, 1]);
+    a.actions.swapV2V3();
+    const c = CASES.find((x) => x.mode === "distance")!;
+    a.actions.openCase(c);
+    expect(a.store.settings.value).toMatchObject({ mode: "distance", preset: c.name });
+    a.actions.setScene({ P: [0, 0, 5] }, "page");
+    a.actions.applyLink(parseHash("#P=1,1,1"));
+    const steps: string[] = [];
+    while (a.store.history.value.undo) {
+      steps.push(a.store.history.value.undo);
+      a.actions.undo();
+    }
+    expect(steps).toEqual(["the link", "the page's scene", `the case “${c.title}”`, "swapping v2 and v3", "typing P"]);
+    expect(moved(a)).toEqual(DEFAULT_SCENE);
+    // undoing the case brought its mode and name back too
+    expect(a.store.settings.value).toMatchObject({ mode: "ray", preset: null });
+    for (let i = 0; i < 5; i++) expect(a.actions.redo().ok).toBe(true);
+    expect(moved(a).P).toEqual([1, 1, 1]);
+    expect(a.store.history.value.redo).toBeNull();
+  });
+
+  it("a run of arrow-key steps on one handle is one step; refusals record nothing", () => {
+    const a = app();
+    for (let i = 1; i <= 5; i++) a.actions.setHandle("P", [0.5 + i / 10, 0.5, 1.5]);
+    a.actions.setHandle("P", [0, 0, "x"]);
+    a.actions.typeHandle("v1", [NaN, 0, 0]);
+    a.actions.undo();
+    expect(moved(a)).toEqual(DEFAULT_SCENE);
+    expect(a.store.history.value.undo).toBeNull();
+  });
+
+  it("a new change after an undo drops the redo", () => {
+    const a = app();
+    a.actions.typeHandle("P", [1, 1, 1]);
+    a.actions.undo();
+    a.actions.typeHandle("P", [2, 2, 2]);
+    expect(a.store.history.value.redo).toBeNull();
+    expect(a.actions.redo()).toMatchObject({ ok: false });
+  });
+
+  it("never moves a locked handle: the page's move of it stays, the rest goes back", () => {
+    const a = app({ lock: ["v1"] });
+    a.actions.setScene({ v1: [5, 5, 5] }, "page");
+    a.actions.typeHandle("P", [1, 1, 1]);
+    expect(a.actions.undo().ok).toBe(true); // P back
+    expect(moved(a).P).toEqual(DEFAULT_SCENE.P);
+    // the only older step moved v1, which is locked: nothing to undo
+    expect(a.actions.undo()).toMatchObject({ ok: false });
+    expect(moved(a).v1).toEqual([5, 5, 5]);
+  });
+
+  it("is refused during a drag", () => {
+    const a = app();
+    a.actions.typeHandle("P", [1, 1, 1]);
+    a.actions.startDrag("v1");
+    expect(a.actions.undo()).toMatchObject({ ok: false });
+    a.actions.endDrag();
+    expect(a.actions.undo().ok).toBe(true);
+  });
+
+  it("reset goes back to the scene the page was opened with, keeps locked handles, and is undoable", () => {
+    const opened = { ...DEFAULT_SCENE, P: [0.2, 0.3, 2] as const };
+    const a = app({ preset: null }, opened);
+    a.actions.openCase(CASES[1]!);
+    a.actions.typeHandle("P", [1, 1, 1]);
+    expect(a.actions.resetScene().ok).toBe(true);
+    expect(moved(a)).toEqual(opened);
+    expect(a.store.settings.value.preset).toBeNull();
+    expect(a.store.history.value.undo).toBe("resetting the scene");
+    a.actions.undo();
+    expect(moved(a).P).toEqual([1, 1, 1]);
+
+    const locked = app({ lock: ["v2"] });
+    locked.actions.setScene({ v2: [3, 0, 0] }, "page");
+    locked.actions.typeHandle("P", [1, 1, 1]);
+    locked.actions.resetScene();
+    expect(moved(locked).v2).toEqual([3, 0, 0]);
+    expect(moved(locked).P).toEqual(DEFAULT_SCENE.P);
+    expect(app({ lock: ALL }).actions.resetScene()).toMatchObject({ ok: false });
+  });
+
+  it("the scene arrives (the view frames it) on undo and redo", () => {
+    const a = app();
+    a.actions.typeHandle("P", [1, 1, 1]);
+    const n = a.store.sceneArrivals.value;
+    a.actions.undo();
+    a.actions.redo();
+    expect(a.store.sceneArrivals.value).toBe(n + 2);
+  });
+});

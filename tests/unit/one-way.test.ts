@@ -10,7 +10,7 @@ const files = (dir: string): string[] =>
     const path = join(dir, name);
     return statSync(path).isDirectory() ? files(path) : /\.ts$/.test(name) ? [path] : [];
   });
-const STORE_FIELDS = "scene|settings|result|engine|notices|dragging|fan|late|current|fanCurrent|solid";
+const STORE_FIELDS = "scene|settings|result|engine|notices|dragging|fan|late|current|fanCurrent|solid|history";
 const WRITE = new RegExp(`\\b(?:store\\.)?(?:${STORE_FIELDS})\\.value\\s*(?:=(?!=)|\\+=|-=)`);
 
 describe("one way in", () => {

@@ -5,13 +5,14 @@
 import { batch, computed, effect, signal } from "@preact/signals-core";
 import type { FanResult } from "./fan";
 import type { ParsedHash } from "./hash";
+import { EMPTY_HISTORY, record, redo as redoStep, undo as undoStep, type History } from "./history";
 import { isLocked } from "./lock";
 import type { EngineState, Result } from "./result";
-import { checkScenePatch, sameScene, sameVec3, type HandleName, type Scene } from "./scene";
+import { checkScenePatch, HANDLE_NAMES, sameScene, sameVec3, type HandleName, type Scene, type Vec3 } from "./scene";
 import { MAX_RAYS, MESHES, sameSettings, type MeshName, type Mode, type Settings, type Theme } from "./settings";
 import { EMPTY_SOLID, type CrossingsAnswer, type MeshData, type SolidState, type VoxelGrid } from "./solid";
 import { clampStep, STEP_MODES } from "./steps";
-import type { Store } from "./store";
+import type { HistoryView, Store } from "./store";
 
 /**
  * Who asks for a change. "user": the student (drag, keys, typing, buttons) — locked handles
@@ -76,6 +77,12 @@ export interface Actions {
   receiveVoxels(grid: VoxelGrid | null): void;
   /** Count like a naive inclusive test (both triangles of a shared edge). */
   setNaive(naive: boolean): void;
+  // Undo history of the scene (a drag is one step; cases and links bring their mode back too).
+  /** Back one step; locked handles stay where they are. Refused (quietly) during a drag. */
+  undo(): Outcome;
+  redo(): Outcome;
+  /** Back to the scene the page was opened with (its link's, else the default); undoable. */
+  resetScene(): Outcome;
 }
 
 export interface App {
@@ -88,6 +95,16 @@ export interface App {
 export const LATE_MS = 150;
 
 const MAX_NOTICES = 6;
+
+/**
+ * One entry of the undo history: the scene before a change, what the change was (for the
+ * buttons' titles), and for a case or a link also the mode and case name it replaced.
+ */
+interface Snapshot {
+  scene: Scene;
+  what: string;
+  view?: { mode: Mode; preset: string | null };
+}
 
 /** The settings with the walkthrough at `step` (null: closed): the step brings its mode along. */
 export function withStep(settings: Settings, step: number | null): Settings {
@@ -119,6 +136,14 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     () => fan.value !== null && sameScene(fan.value.scene, scene.value) && fan.value.count === settings.value.rays,
   );
   let dragStart: Scene | null = null;
+  const history = signal<History<Snapshot>>(EMPTY_HISTORY);
+  const historyView = computed<HistoryView>(() => ({
+    undo: history.value.past.at(-1)?.what ?? null,
+    redo: history.value.future.at(-1)?.what ?? null,
+  }));
+  /** What "Reset scene" goes back to: the scene the page was opened with. */
+  const opened = initial.scene;
+  const openedPreset = initial.settings.preset;
 
   const writeSettings = (next: Settings) => {
     if (!sameSettings(next, settings.peek())) settings.value = next;
@@ -154,36 +179,118 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     return outcome;
   };
 
+  // The undo history. Every change of the scene from outside a drag records the state before
+  // it (a drag records once, when it ends); `view` also keeps the mode and case name.
+  const snapshot = (what: string, view: boolean): Snapshot => {
+    const s = settings.peek();
+    return view
+      ? { scene: scene.peek(), what, view: { mode: s.mode, preset: s.preset } }
+      : { scene: scene.peek(), what };
+  };
+  const differs = (entry: Snapshot): boolean => {
+    const s = settings.peek();
+    return (
+      !sameScene(entry.scene, scene.peek()) ||
+      (entry.view !== undefined && (entry.view.mode !== s.mode || entry.view.preset !== s.preset))
+    );
+  };
+  function recorded<T>(what: string, view: boolean, run: () => T, group?: string): T {
+    if (dragging.peek() !== null) return run();
+    const before = snapshot(what, view);
+    const out = batch(run);
+    if (differs(before))
+      history.value = record(history.peek(), before, group === undefined ? {} : { group, at: Date.now() });
+    return out;
+  }
+  /** The entry with the locked handles at their current values: no undo moves what the page fixed. */
+  const unlocked = (entry: Snapshot): Snapshot => {
+    const now = scene.peek();
+    const kept = { ...entry.scene } as Record<HandleName, Vec3>;
+    for (const name of HANDLE_NAMES) if (isLocked(settings.peek(), name)) kept[name] = now[name];
+    return { ...entry, scene: kept };
+  };
+  function restore(entry: Snapshot): void {
+    if (!sameScene(entry.scene, scene.peek())) {
+      scene.value = entry.scene;
+      sceneArrivals.value = sceneArrivals.peek() + 1;
+    }
+    const s = settings.peek();
+    // An open walkthrough keeps its step's mode; the case's name comes back either way.
+    if (entry.view)
+      writeSettings({ ...s, preset: entry.view.preset, mode: s.step === null ? entry.view.mode : s.mode });
+  }
+  function travel(step: typeof undoStep, refusal: string): Outcome {
+    if (dragging.peek() !== null) return { ok: false, reason: "A drag is under way." };
+    let h = history.peek();
+    for (;;) {
+      const taken = step(h, (entry) => snapshot(entry.what, entry.view !== undefined));
+      if (taken === null) {
+        history.value = h;
+        return { ok: false, reason: refusal };
+      }
+      const entry = unlocked(taken.entry);
+      if (differs(entry)) {
+        batch(() => {
+          history.value = taken.history;
+          restore(entry);
+        });
+        return { ok: true };
+      }
+      // Nothing but locked handles would change: drop the step (and its mirror) and go on.
+      h =
+        step === undoStep
+          ? { ...taken.history, future: taken.history.future.slice(0, -1) }
+          : { ...taken.history, past: taken.history.past.slice(0, -1) };
+    }
+  }
+
   const actions: Actions = {
-    setHandle: (name, value, source = "user", say) => apply({ [name]: value }, source, `moving ${name}`, say),
-    setScene: (patch, source = "user") =>
-      arrived(apply(patch, source, source === "page" ? "the page's scene" : "the scene")),
-    typeHandle: (name, value) => arrived(apply({ [name]: value }, "user", `moving ${name}`, false)),
+    setHandle: (name, value, source = "user", say) =>
+      recorded(`moving ${name}`, false, () => apply({ [name]: value }, source, `moving ${name}`, say), `key:${name}`),
+    setScene: (patch, source = "user") => {
+      const what = source === "page" ? "the page's scene" : "the scene";
+      return recorded(what, false, () => arrived(apply(patch, source, what)));
+    },
+    typeHandle: (name, value) =>
+      recorded(`typing ${name}`, false, () => arrived(apply({ [name]: value }, "user", `moving ${name}`, false))),
     swapV2V3() {
       const s = scene.peek();
-      return apply({ v2: s.v3, v3: s.v2 }, "user", "swapping v2 and v3");
+      return recorded("swapping v2 and v3", false, () => apply({ v2: s.v3, v3: s.v2 }, "user", "swapping v2 and v3"));
     },
     openCase(c) {
-      return batch(() => {
+      return recorded(`the case “${c.title}”`, true, () => {
         const outcome = arrived(apply(c.scene, "user", `the case “${c.title}”`));
         if (outcome.ok) writeSettings({ ...settings.peek(), mode: c.mode, preset: c.name, step: null });
         return outcome;
       });
     },
     dealExercise(next) {
-      return batch(() => {
+      return recorded("a new exercise scene", true, () => {
         const outcome = arrived(apply(next, "user", "a new exercise scene"));
         if (outcome.ok) writeSettings({ ...settings.peek(), mode: "ray", step: null, preset: null });
         return outcome;
       });
     },
     applyLink(parsed) {
-      batch(() => {
+      recorded("the link", true, () => {
         notices.value = parsed.problems.slice(0, MAX_NOTICES);
         arrived(apply(parsed.scene, "link", "the link's scene"));
         // What the embedding page chose at start (locks, the parent's origin, embed) stays.
         const { lock, origin, embed } = settings.peek();
         writeSettings(withStep({ ...parsed.settings, lock, origin, embed }, parsed.settings.step));
+      });
+    },
+    undo: () => travel(undoStep, "Nothing to undo."),
+    redo: () => travel(redoStep, "Nothing to redo."),
+    resetScene() {
+      const patch: Partial<Record<HandleName, Vec3>> = {};
+      for (const name of HANDLE_NAMES) if (!isLocked(settings.peek(), name)) patch[name] = opened[name];
+      if (Object.keys(patch).length === 0)
+        return refuse("Every handle is fixed by this page: there is nothing to reset.");
+      return recorded("resetting the scene", true, () => {
+        const outcome = arrived(apply(patch, "user", "resetting the scene"));
+        if (outcome.ok) writeSettings({ ...settings.peek(), preset: openedPreset });
+        return outcome;
       });
     },
     setMode(mode) {
@@ -206,8 +313,12 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
       return { ok: true };
     },
     endDrag() {
+      const start = dragStart;
+      const name = dragging.peek();
       dragStart = null;
       dragging.value = null;
+      if (start && !sameScene(start, scene.peek()))
+        history.value = record(history.peek(), { scene: start, what: `dragging ${name ?? "a handle"}` });
     },
     cancelDrag() {
       const name = dragging.peek();
@@ -273,6 +384,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     fanCurrent,
     sceneArrivals,
     solid,
+    history: historyView,
   };
   return {
     store,

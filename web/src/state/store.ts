@@ -8,6 +8,12 @@ import type { HandleName, Scene } from "./scene";
 import type { Settings } from "./settings";
 import type { SolidState } from "./solid";
 
+/** What Undo and Redo would bring back, in words ("dragging P"), or null when there is nothing. */
+export interface HistoryView {
+  readonly undo: string | null;
+  readonly redo: string | null;
+}
+
 export interface Store {
   readonly scene: ReadonlySignal<Scene>;
   /** Mode, walkthrough step and how the page is shown; in the hash beside the scene. */
@@ -34,4 +40,6 @@ export interface Store {
    * exercise, the embedding page); drags and arrow keys leave it. The view frames on each.
    */
   readonly sceneArrivals: ReadonlySignal<number>;
+  /** The undo history, as the toolbar needs it. */
+  readonly history: ReadonlySignal<HistoryView>;
 }
