@@ -13,8 +13,10 @@ import { connectBridge } from "./embed/bridge";
 import { mountPanelChoice } from "./embed/panels";
 import { mountTheme } from "./theme";
 import { registerPresenterKeys } from "./present/presenter";
+import { registerUndoKeys } from "./inputs/undo-keys";
 import { registerOffline } from "./offline/register";
 import { keepScrollersFocusable } from "./a11y/scrollers";
+import { mountWelcome } from "./lesson/welcome";
 import { hooksWanted, installHooks, type Hooks } from "./debug/hooks";
 
 // For public/startup-check.js: the module runs (it warns when a sandbox refuses it).
@@ -44,6 +46,7 @@ mountCoordinates(byId("handles-panel"), store, actions);
 mountNotices(byId("notices"), store, actions);
 syncHash(store, actions);
 registerPresenterKeys(store, actions);
+registerUndoKeys(actions);
 const embed = connectBridge(store, actions);
 registerOffline(byId("update"));
 keepScrollersFocusable(store);
@@ -83,6 +86,7 @@ const lesson = mountLesson(
   solver,
 );
 hooks?.add({ python: lesson.python });
+mountWelcome(byId("welcome"), store, actions);
 const { mountSolidPanel } = await solidChunk;
 mountSolidPanel(byId("solid-panel"), store, actions, solid, byId("stage"));
 const { mountToolbar } = await toolbarChunk;

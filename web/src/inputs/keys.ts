@@ -3,7 +3,14 @@
 import { addStep, keyStep } from "../state/precision";
 import type { Scene, Vec3 } from "../state/scene";
 
-export const KEY_HELP = "Arrow keys move x and y · Alt+↑/↓ moves z (depth) · Shift: steps 10× larger";
+/** The keys of a focused handle (keyMove below), for the Coordinates table's line and the "?" help. */
+export const HANDLE_KEYS: readonly { keys: string; does: string }[] = [
+  { keys: "← → ↑ ↓", does: "move x and y" },
+  { keys: "Alt+↑ / Alt+↓", does: "moves z (depth)" },
+  { keys: "Shift+arrow", does: "steps 10× larger" },
+];
+
+export const KEY_HELP = HANDLE_KEYS.map((k) => `${k.keys} ${k.does}`).join(" · ");
 
 /** The axis and direction a key moves a focused handle along, or null for keys it does not use. */
 export function keyMove(event: Pick<KeyboardEvent, "key" | "altKey">): { axis: 0 | 1 | 2; sign: 1 | -1 } | null {

@@ -10,8 +10,11 @@ export interface Shortcut {
   run: (event: KeyboardEvent) => void;
   /** Only while this holds (e.g. during a drag); such shortcuts come before the others. */
   when?: () => boolean;
-  /** "any": also with Shift, Alt, Ctrl or Meta held (the drag's keys); default: none of them. */
-  modifiers?: "any";
+  /**
+   * "any": also with Shift, Alt, Ctrl or Meta held (the drag's keys); "mod": with Ctrl (⌘ on a
+   * Mac) and without Shift or Alt; "mod+shift": with Ctrl/⌘ and Shift. Default: no Ctrl, Alt or Meta.
+   */
+  modifiers?: "any" | "mod" | "mod+shift";
   /** Also run on key release (a modifier let go during a drag). */
   keyup?: boolean;
 }
@@ -28,10 +31,23 @@ function ownsKey(target: EventTarget | null, key: string): boolean {
 const matches = (shortcut: Shortcut, event: KeyboardEvent) =>
   shortcut.keys.some((key) => (key.length === 1 ? key.toLowerCase() === event.key.toLowerCase() : key === event.key));
 
+function modifiersFit(shortcut: Shortcut, event: KeyboardEvent): boolean {
+  const mod = event.ctrlKey || event.metaKey;
+  switch (shortcut.modifiers) {
+    case "any":
+      return true;
+    case "mod":
+      return mod && !event.altKey && !event.shiftKey;
+    case "mod+shift":
+      return mod && !event.altKey && event.shiftKey;
+    default:
+      return !mod && !event.altKey;
+  }
+}
+
 function find(event: KeyboardEvent): Shortcut | undefined {
-  const modified = event.ctrlKey || event.metaKey || event.altKey;
   const usable = (s: Shortcut) =>
-    matches(s, event) && (event.type === "keydown" || s.keyup === true) && (!modified || s.modifiers === "any");
+    matches(s, event) && (event.type === "keydown" || s.keyup === true) && modifiersFit(s, event);
   return shortcuts.find((s) => s.when?.() === true && usable(s)) ?? shortcuts.find((s) => !s.when && usable(s));
 }
 
@@ -61,3 +77,31 @@ export function addShortcut(shortcut: Shortcut): () => void {
 
 /** Every shortcut, for a help list. */
 export const listShortcuts = (): readonly Shortcut[] => shortcuts;
+
+const KEY_NAMES: Record<string, string> = {
+  ArrowRight: "→",
+  ArrowLeft: "←",
+  ArrowUp: "↑",
+  ArrowDown: "↓",
+  PageDown: "Page Down",
+  PageUp: "Page Up",
+  Escape: "Esc",
+  " ": "Space",
+};
+
+/** How a shortcut's keys read in the keyboard help: "→ / Page Down", "Ctrl+Z", "X / Y / Z". */
+export function keyLabel(shortcut: Pick<Shortcut, "keys" | "modifiers">, mac = false): string {
+  const prefix =
+    shortcut.modifiers === "mod"
+      ? mac
+        ? "⌘"
+        : "Ctrl+"
+      : shortcut.modifiers === "mod+shift"
+        ? mac
+          ? "⇧⌘"
+          : "Ctrl+Shift+"
+        : "";
+  return shortcut.keys
+    .map((key) => prefix + (KEY_NAMES[key] ?? (key.length === 1 ? key.toUpperCase() : key)))
+    .join(" / ");
+}

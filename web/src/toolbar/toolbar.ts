@@ -1,5 +1,5 @@
-// The toolbar in the top bar: presenter mode, fullscreen, theme, and sharing (copy link, save
-// image, copy as Python). Plain buttons, so Tab reaches each; the outcome is said in a status line.
+// The toolbar in the top bar: undo, redo and reset of the scene, presenter mode, fullscreen,
+// theme, sharing (copy link, save image, copy as Python) and the "?" help. Plain buttons, so Tab reaches each; the outcome is said in a status line.
 import { effect } from "@preact/signals-core";
 import { h, setText } from "../ui/dom";
 import type { Actions } from "../state/actions";
@@ -11,6 +11,8 @@ import { copyText } from "./clipboard";
 import { saveImage } from "./image";
 import { permalink } from "./link";
 import { pythonSnippet } from "./python";
+import { mountHelp } from "./help";
+import { keyLabel } from "../inputs/shortcuts";
 
 const THEME_LABEL = { light: "Theme: light", dark: "Theme: dark", auto: "Theme: auto" } as const;
 
@@ -31,6 +33,19 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
     });
     return b;
   };
+
+  const undo = button("undo", "Undo", "Nothing to undo", () => void actions.undo());
+  const redo = button("redo", "Redo", "Nothing to redo", () => void actions.redo());
+  const reset = button(
+    "reset-scene",
+    "Reset scene",
+    "Back to the scene this page was opened with (Undo brings yours back)",
+    () => void actions.resetScene(),
+  );
+  const history = h("span", { class: "tool-group", "data-history": "" }, undo, redo, reset);
+  const help = mountHelp();
+  const helpButton = button("help-open", "?", "Gestures and keys (key ?)", () => help.open());
+  helpButton.setAttribute("aria-label", "Gestures and keys");
 
   const present = button("present-toggle", "Present", "Presenter mode: large type, high contrast (key P)", () =>
     actions.togglePresent(),
@@ -55,7 +70,7 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
       say("Python copied: paste it into a notebook.");
     }),
   );
-  root.replaceChildren(present, fullscreen, theme, share, status);
+  root.replaceChildren(history, present, fullscreen, theme, share, helpButton, status);
 
   const stop = effect(() => {
     const s = store.settings.value;
@@ -64,8 +79,22 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
     setText(theme, THEME_LABEL[s.theme ?? "auto"]);
     theme.hidden = s.present; // presenter mode has its own high-contrast theme
   });
+  const stopHistory = effect(() => {
+    const { undo: back, redo: forward } = store.history.value;
+    const mac = /Mac|iPhone|iPad/.test(navigator.platform);
+    undo.disabled = back === null;
+    redo.disabled = forward === null;
+    undo.title =
+      back === null ? "Nothing to undo" : `Undo ${back} (${keyLabel({ keys: ["z"], modifiers: "mod" }, mac)})`;
+    redo.title =
+      forward === null
+        ? "Nothing to redo"
+        : `Redo ${forward} (${keyLabel({ keys: ["z"], modifiers: "mod+shift" }, mac)})`;
+  });
   return () => {
     stop();
+    stopHistory();
+    help.dispose();
     clearTimeout(clear);
     root.replaceChildren();
   };

@@ -32,6 +32,8 @@ export interface DragEvents {
   onCancel(name: HandleName): void;
   /** The handle under a hovering mouse or pen changed (null: none). */
   onHover(name: HandleName | null): void;
+  /** Whether a handle is fixed (by the embedding page): it shows a "not allowed" cursor. */
+  isLocked?(name: HandleName): boolean;
 }
 
 export interface DragOptions extends DragEvents {
@@ -87,7 +89,7 @@ export function attachDrag(options: DragOptions): () => void {
   function setHover(name: HandleName | null): void {
     if (name === hovered) return;
     hovered = name;
-    root.style.cursor = name ? "grab" : "";
+    root.style.cursor = name ? (options.isLocked?.(name) ? "not-allowed" : "grab") : "";
     onHover(name);
   }
 
@@ -168,7 +170,7 @@ export function attachDrag(options: DragOptions): () => void {
     if (!name) return; // the background: OrbitControls orbits, zooms and pans
     event.stopPropagation(); // capture phase on the root: the canvas (OrbitControls) never sees it
     event.preventDefault();
-    if (!options.onStart(name)) return; // refused (locked): neither a drag nor an orbit
+    if (!options.onStart(name)) return; // refused (locked; onStart says so): neither a drag nor an orbit
     const start = handles.position(name).clone();
     pointerRay(null, event.clientX, event.clientY);
     drag = {

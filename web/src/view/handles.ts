@@ -1,7 +1,17 @@
 // The five draggable handles: spheres at v1, v2, v3, P and the ray's tip P + r. They keep a
 // constant size on screen, are picked by screen distance (generous on touch), and grow when
-// hovered or dragged.
-import { Group, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, Vector3 } from "three";
+// hovered or dragged. A handle locked by the embedding page wears a ring and a small padlock.
+import {
+  DoubleSide,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  RingGeometry,
+  SphereGeometry,
+  Vector3,
+} from "three";
+import { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
 import type { ColorToken } from "../state/palette";
 import { HANDLE_NAMES, handlePosition, type HandleName, type Scene } from "../state/scene";
 import type { Stage } from "./stage";
@@ -23,6 +33,9 @@ export class HandlesView {
   private readonly inView = new Vector3();
   /** A soft halo around the highlighted handle (also readable for the near-black P). */
   private readonly halo: Mesh<SphereGeometry, MeshBasicMaterial>;
+  /** The locked marker of each handle: a ring facing the camera and a padlock (DOM) beside it. */
+  private readonly locks = new Map<HandleName, { ring: Mesh<RingGeometry, MeshBasicMaterial>; badge: CSS2DObject }>();
+  private locked: readonly HandleName[] = [];
 
   constructor() {
     this.group.name = "handles";
@@ -45,18 +58,57 @@ export class HandlesView {
     this.halo.visible = false;
     this.halo.renderOrder = 6;
     this.group.add(this.halo);
+    const ringGeometry = new RingGeometry(1.45, 1.85, 40);
+    for (const name of HANDLE_NAMES) {
+      const ring = new Mesh(
+        ringGeometry,
+        themed(new MeshBasicMaterial({ side: DoubleSide, depthTest: false, transparent: true }), {
+          color: "page.warn",
+        }),
+      );
+      ring.name = `lock-${name}`;
+      ring.renderOrder = 7;
+      ring.visible = false;
+      const element = document.createElement("div");
+      element.className = "rt-lock";
+      element.dataset.testid = `lock-${name}`;
+      element.setAttribute("aria-hidden", "true");
+      const badge = new CSS2DObject(element);
+      badge.center.set(0.5, 0.5);
+      badge.visible = false;
+      this.locks.set(name, { ring, badge });
+      this.group.add(ring, badge);
+    }
+  }
+
+  /** Marks the locked handles (lock=… in the link). */
+  setLocked(names: readonly HandleName[]): void {
+    this.locked = names;
+    this.showLocks();
+  }
+
+  private showLocks(): void {
+    for (const [name, { ring, badge }] of this.locks) {
+      const shown = this.locked.includes(name) && this.meshes.get(name)!.visible;
+      ring.visible = badge.visible = shown;
+      badge.element.hidden = !shown; // CSS2DRenderer hides it too, but only on its next render
+    }
   }
 
   update(scene: Scene): void {
     for (const name of HANDLE_NAMES) {
       const p = this.positions.get(name)!.fromArray(handlePosition(scene, name));
       this.meshes.get(name)!.position.copy(p);
+      const lock = this.locks.get(name)!;
+      lock.ring.position.copy(p);
+      lock.badge.position.copy(p);
     }
   }
 
   /** Hides a handle (and stops picking it): distance mode has no ray tip to drag. */
   setShown(name: HandleName, shown: boolean): void {
     this.meshes.get(name)!.visible = shown;
+    this.showLocks();
   }
 
   /** Highlight one handle (hovered or dragged), or none. */
@@ -71,6 +123,11 @@ export class HandlesView {
   }
 
   layout(stage: Stage): void {
+    for (const [name, { ring }] of this.locks) {
+      if (!ring.visible) continue;
+      ring.quaternion.copy(stage.camera.quaternion); // faces the camera, a circle on screen
+      ring.scale.setScalar(HANDLE_RADIUS_PX * stage.worldPerPixelAt(this.meshes.get(name)!.position));
+    }
     for (const [name, mesh] of this.meshes) {
       const scale = name === this.highlighted ? HIGHLIGHT_SCALE : 1;
       mesh.scale.setScalar(HANDLE_RADIUS_PX * scale * stage.worldPerPixelAt(mesh.position));

@@ -1,5 +1,7 @@
-// The small help overlay in a corner of the stage, and a "reset view" button. Plain DOM,
-// text through textContent.
+// The small help overlay in a corner of the stage, a "reset view" button, and the line on what
+// may be moved when handles are locked. Plain DOM, text through textContent.
+import { HANDLE_NAMES } from "../state/scene";
+import type { Settings } from "../state/settings";
 const LONG =
   "Drag a sphere to move it · Shift+drag up/down: depth · X/Y/Z while dragging: along an axis · " +
   "Esc: cancel · drag the background to orbit, wheel/pinch to zoom";
@@ -30,5 +32,43 @@ export function createHint(root: HTMLElement, onResetView: () => void): () => vo
     reset.removeEventListener("click", onResetView);
     hint.remove();
     reset.remove();
+  };
+}
+
+const listNames = (names: readonly string[]): string =>
+  names.length <= 1 ? (names[0] ?? "") : `${names.slice(0, -1).join(", ")} and ${names[names.length - 1]}`;
+
+/**
+ * The one line that says what may be moved when the embedding page fixed some handles
+ * ("You can move P and r · v1, v2 and v3 are fixed by this page"), or null with no lock.
+ * Distance mode has no r to drag, solid mode no triangle.
+ */
+export function lockHintText(settings: Pick<Settings, "lock" | "mode">): string | null {
+  if (settings.lock.length === 0) return null;
+  const shown = HANDLE_NAMES.filter(
+    (name) => !(settings.mode === "distance" && name === "r") && !(settings.mode === "solid" && name[0] === "v"),
+  );
+  const free = shown.filter((name) => !settings.lock.includes(name));
+  const fixed = shown.filter((name) => settings.lock.includes(name));
+  if (fixed.length === 0) return null;
+  const verb = fixed.length === 1 ? "is" : "are";
+  return free.length === 0
+    ? `Nothing can be moved here: ${listNames(fixed)} ${verb} fixed by this page`
+    : `You can move ${listNames(free)} · ${listNames(fixed)} ${verb} fixed by this page`;
+}
+
+export function createLockHint(root: HTMLElement): { update(settings: Settings): void; dispose(): void } {
+  const line = document.createElement("div");
+  line.className = "rt-lock-hint";
+  line.dataset.testid = "lock-hint";
+  line.hidden = true;
+  root.append(line);
+  return {
+    update(settings) {
+      const text = lockHintText(settings);
+      line.hidden = text === null;
+      line.textContent = text ?? "";
+    },
+    dispose: () => line.remove(),
   };
 }

@@ -11,7 +11,8 @@ import { attachDrag } from "./drag";
 import { createGrid } from "./grid";
 import { DragGuide } from "./guide";
 import { HandlesView } from "./handles";
-import { createHint } from "./hint";
+import { createHint, createLockHint } from "./hint";
+import { isLocked } from "../state/lock";
 import { boundingSphere, draggedValue, fitDistance, frameBox, sub } from "./math";
 import { NormalView } from "./normal";
 import { RayView } from "./ray";
@@ -93,6 +94,7 @@ export function mountView(
   const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek(), [fan])) : () => {};
 
   const hovered = signal<HandleName | null>(null);
+  const lockHint = createLockHint(stage.root);
   let framedMesh: unknown = null;
   const disposers = [
     effect(() => {
@@ -153,6 +155,19 @@ export function mountView(
       void theme?.value;
       stage.requestRender();
     }),
+    // Locked handles (lock=…): marked in the view, a tooltip on hover, one line on what moves.
+    effect(() => {
+      const settings = store.settings.value;
+      const locked = HANDLE_NAMES.filter((name) => isLocked(settings, name));
+      handles.setLocked(locked);
+      stage.root.dataset.locked = locked.join(" ");
+      lockHint.update(settings);
+      stage.requestRender();
+    }),
+    effect(() => {
+      const name = hovered.value;
+      stage.root.title = name && isLocked(store.settings.value, name) ? `${name} is fixed by this page` : "";
+    }),
   ];
 
   const detachDrag = attachDrag({
@@ -165,6 +180,7 @@ export function mountView(
     onEnd: () => actions.endDrag(),
     onCancel: () => actions.cancelDrag(),
     onHover: (name) => (hovered.value = name),
+    isLocked: (name) => isLocked(store.settings.peek(), name),
   });
 
   /** Where the camera should be to frame the handles (and `extra`, e.g. the crossing). */
@@ -286,6 +302,7 @@ export function mountView(
       for (const dispose of disposers) dispose();
       removeLayout();
       removeHint();
+      lockHint.dispose();
       fan.dispose();
       solid.dispose();
       stage.dispose();
