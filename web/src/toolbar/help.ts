@@ -48,8 +48,9 @@ export function mountHelp(parent: HTMLElement = document.body): Help {
   function fill(): void {
     const close = h("button", { type: "button", class: "tool", "data-testid": "help-close" }, "Close (Esc)");
     close.addEventListener("click", () => dialog.close());
+    // Close first: the dialog focuses it on opening, and the list then reads from its top.
     dialog.replaceChildren(
-      h("h2", { id: "help-title" }, "Gestures and keys"),
+      h("form", { method: "dialog", class: "help-head" }, h("h2", { id: "help-title" }, "Gestures and keys"), close),
       table(
         "Pointer",
         "help-gestures",
@@ -66,7 +67,6 @@ export function mountHelp(parent: HTMLElement = document.body): Help {
         HANDLE_KEYS.map((k) => ({ left: k.keys, right: k.does })),
       ),
       h("p", { class: "help-note" }, "Tab reaches every control."),
-      h("form", { method: "dialog" }, close),
     );
   }
 

@@ -234,7 +234,7 @@ export function attachDrag(options: DragOptions): () => void {
   const removeKeys = [
     addShortcut({
       keys: ["Escape"],
-      description: "Cancel the drag (the handle goes back)",
+      description: "While dragging: cancel (the handle goes back)",
       when: whileDragging,
       run: () => {
         const d = drag!;
