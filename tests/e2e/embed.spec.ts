@@ -237,6 +237,68 @@ for (const [width, height] of SIZES) {
   });
 }
 
+test("at 600×450 a locked vertex is marked, a drag of it says so, the view keeps ≥ 55 % and no panel is cut off", async ({
+  page,
+}) => {
+  await page.goto(EXAMPLE);
+  await page.locator("#lab").evaluate((el) => Object.assign(el.style, { width: "600px", height: "450px" }));
+  await expect(page.getByTestId("ready")).toHaveText("Python ready", { timeout: 60_000 });
+  const frame = await appFrame(page);
+  const inLab = page.frameLocator("#lab");
+  await expect(inLab.getByTestId("verdict")).toHaveAttribute("data-current", "true");
+  await expect(inLab.getByTestId("lock-v1")).toBeVisible();
+  await expect(inLab.getByTestId("lock-P")).toBeHidden();
+  await expect(inLab.getByTestId("lock-hint")).toHaveText(
+    "You can move P and r · v1, v2 and v3 are fixed by this page",
+    { useInnerText: true },
+  );
+
+  const layout = () =>
+    frame.evaluate(() => {
+      const shown = [...document.querySelectorAll<HTMLElement>("[data-panel]")].filter(
+        (el) => el.offsetParent !== null,
+      );
+      const { innerWidth: w, innerHeight: h } = window;
+      return {
+        h,
+        view: document.querySelector<HTMLElement>('[data-testid="view"]')!.getBoundingClientRect().height,
+        panels: shown.map((el) => el.dataset.panel),
+        cut: shown
+          .map((el) => [el.dataset.panel, el.getBoundingClientRect()] as const)
+          .filter(([, r]) => r.top < 0 || r.left < 0 || r.bottom > h + 0.5 || r.right > w + 0.5)
+          .map(([name]) => name),
+        scroll: document.documentElement.scrollHeight - document.documentElement.clientHeight,
+      };
+    });
+  const check = async () => {
+    const at = await layout();
+    expect(at.panels).toEqual(["verdict", "solution"]);
+    expect(at.view / at.h).toBeGreaterThanOrEqual(0.55);
+    expect(at.cut).toEqual([]);
+    expect(at.scroll).toBeLessThanOrEqual(0);
+  };
+  await check();
+
+  // A drag of a locked vertex says so (and neither moves it nor orbits); the notice pushes nothing out.
+  const before = await frameScene(frame);
+  const box = (await page.locator("#lab").boundingBox())!;
+  const s = await frame.evaluate(() =>
+    (
+      window as unknown as { __raytri: { view: { screenPosition(n: string): { x: number; y: number } } } }
+    ).__raytri.view.screenPosition("v1"),
+  );
+  const [x, y] = [box.x + s.x + 1, box.y + s.y + 1];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) await page.mouse.move(x + 5 * i, y - 3 * i);
+  await page.mouse.up();
+  await expect(inLab.getByTestId("notices")).toBeVisible();
+  await expect(inLab.getByTestId("notices")).toContainText("v1 is fixed by this page");
+  expect(await frameScene(frame)).toEqual(before);
+  await check();
+  await page.locator("#lab").screenshot({ path: test.info().outputPath("embed-600x450-locked.png") });
+});
+
 test.describe("sandboxed iframes", () => {
   const sandboxed = async (page: Page, sandbox: string) => {
     await page.goto(`${PARENT_BASE}embed-example.html?app=${encodeURIComponent("about:blank")}`);

@@ -105,3 +105,41 @@ test("running the Python tab never moves a locked handle", async ({ page }) => {
   await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", /shipped|edited/);
   expect(await currentScene(page)).toEqual(DEFAULT);
 });
+
+test("locked handles wear a marker and a tooltip; one line says what can be moved", async ({ page }) => {
+  await openApp(page, "#lock=v1");
+  await expect(page.getByTestId("lock-v1")).toBeVisible();
+  await expect(page.getByTestId("lock-P")).toBeHidden();
+  await expect(page.getByTestId("view")).toHaveAttribute("data-locked", "v1");
+  const ring = await page.evaluate(() =>
+    (window as unknown as { __raytri: { view: { drawnColor(n: string): string | null } } }).__raytri.view.drawnColor(
+      "lock-v1",
+    ),
+  );
+  expect(ring).toMatch(/^#[0-9a-f]{6}$/);
+  await expect(page.getByTestId("lock-hint")).toHaveText("You can move v2, v3, P and r · v1 is fixed by this page", {
+    useInnerText: true,
+  });
+  const v1 = await screen(page, "v1");
+  await page.mouse.move(v1.x, v1.y);
+  await expect(page.getByTestId("view")).toHaveAttribute("title", "v1 is fixed by this page");
+  const P = await screen(page, "P");
+  await page.mouse.move(P.x, P.y);
+  await expect(page.getByTestId("view")).toHaveAttribute("title", "");
+  // without locks: no marker, no line
+  await page.goto("./#lock=");
+  await page.reload(); // a new hash alone keeps the page's locks: load it afresh
+  await expect(page.getByTestId("view")).toHaveAttribute("data-locked", "");
+  await expect(page.getByTestId("lock-hint")).toBeHidden();
+  await expect(page.getByTestId("lock-v1")).toBeHidden();
+});
+
+test("undo never moves a locked handle", async ({ page }) => {
+  await openApp(page, "#lock=v1");
+  await page.getByTestId("input-P-x").fill("1");
+  await page.getByTestId("input-P-x").press("Enter");
+  await page.getByTestId("reset-scene").click();
+  await page.getByTestId("undo").click();
+  await expect.poll(async () => (await currentScene(page)).P).toEqual([1, 0.5, 1.5]);
+  expect((await currentScene(page)).v1).toEqual(DEFAULT.v1);
+});

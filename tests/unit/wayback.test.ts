@@ -80,13 +80,17 @@ describe("the first visit's prompt", () => {
 describe("the line on what may be moved", () => {
   it("names the free and the fixed handles, as the mode shows them", () => {
     expect(lockHintText(settings({}))).toBeNull();
-    expect(lockHintText(settings({ lock: ["v1", "v2", "v3"] }))).toBe(
-      "You can move P and r · v1, v2 and v3 are fixed by this page",
+    expect(lockHintText(settings({ lock: ["v1", "v2", "v3"] }))).toEqual({
+      long: "You can move P and r · v1, v2 and v3 are fixed by this page",
+      short: "You can move P and r",
+    });
+    expect(lockHintText(settings({ lock: ["v1"] }))?.long).toBe(
+      "You can move v2, v3, P and r · v1 is fixed by this page",
     );
-    expect(lockHintText(settings({ lock: ["v1"] }))).toBe("You can move v2, v3, P and r · v1 is fixed by this page");
-    expect(lockHintText(settings({ lock: ["v1", "v2", "v3", "P"], mode: "distance" }))).toBe(
-      "Nothing can be moved here: v1, v2, v3 and P are fixed by this page",
-    );
+    expect(lockHintText(settings({ lock: ["v1", "v2", "v3", "P"], mode: "distance" }))).toEqual({
+      long: "Nothing can be moved here: v1, v2, v3 and P are fixed by this page",
+      short: "Nothing can be moved here",
+    });
     expect(lockHintText(settings({ lock: ["v1", "v2", "v3"], mode: "solid" }))).toBeNull();
   });
 });

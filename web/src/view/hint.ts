@@ -40,10 +40,11 @@ const listNames = (names: readonly string[]): string =>
 
 /**
  * The one line that says what may be moved when the embedding page fixed some handles
- * ("You can move P and r · v1, v2 and v3 are fixed by this page"), or null with no lock.
- * Distance mode has no r to drag, solid mode no triangle.
+ * ("You can move P and r · v1, v2 and v3 are fixed by this page"), and its short form for a
+ * narrow frame ("You can move P and r"); null with no lock. Distance mode has no r to drag,
+ * solid mode no triangle.
  */
-export function lockHintText(settings: Pick<Settings, "lock" | "mode">): string | null {
+export function lockHintText(settings: Pick<Settings, "lock" | "mode">): { long: string; short: string } | null {
   if (settings.lock.length === 0) return null;
   const shown = HANDLE_NAMES.filter(
     (name) => !(settings.mode === "distance" && name === "r") && !(settings.mode === "solid" && name[0] === "v"),
@@ -51,10 +52,10 @@ export function lockHintText(settings: Pick<Settings, "lock" | "mode">): string 
   const free = shown.filter((name) => !settings.lock.includes(name));
   const fixed = shown.filter((name) => settings.lock.includes(name));
   if (fixed.length === 0) return null;
-  const verb = fixed.length === 1 ? "is" : "are";
-  return free.length === 0
-    ? `Nothing can be moved here: ${listNames(fixed)} ${verb} fixed by this page`
-    : `You can move ${listNames(free)} · ${listNames(fixed)} ${verb} fixed by this page`;
+  const fixedText = `${listNames(fixed)} ${fixed.length === 1 ? "is" : "are"} fixed by this page`;
+  if (free.length === 0) return { long: `Nothing can be moved here: ${fixedText}`, short: "Nothing can be moved here" };
+  const short = `You can move ${listNames(free)}`;
+  return { long: `${short} · ${fixedText}`, short };
 }
 
 export function createLockHint(root: HTMLElement): { update(settings: Settings): void; dispose(): void } {
@@ -62,12 +63,18 @@ export function createLockHint(root: HTMLElement): { update(settings: Settings):
   line.className = "rt-lock-hint";
   line.dataset.testid = "lock-hint";
   line.hidden = true;
+  const long = document.createElement("span");
+  long.className = "rt-lock-long";
+  const short = document.createElement("span");
+  short.className = "rt-lock-short";
+  line.append(long, short);
   root.append(line);
   return {
     update(settings) {
       const text = lockHintText(settings);
       line.hidden = text === null;
-      line.textContent = text ?? "";
+      long.textContent = text?.long ?? "";
+      short.textContent = text?.short ?? "";
     },
     dispose: () => line.remove(),
   };
