@@ -83,6 +83,7 @@ test("Reset scene goes back to the scene the page was opened with, and can be un
   await openApp(page, "#v1=0,0,0&v2=2,0,0&v3=0,2,0&P=0.2,0.3,2&r=0,0,-1");
   const opened = await currentScene(page);
   await expect(page.getByTestId("reset-scene")).toHaveAttribute("title", /opened with/);
+  await expect(page.getByTestId("reset-scene")).toBeDisabled(); // nothing to reset yet
   await page.getByTestId("tab-gallery").click();
   await page.getByTestId("case-parallel").click();
   await expect.poll(async () => (await currentScene(page)).P).not.toEqual(opened.P);

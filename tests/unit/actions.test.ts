@@ -184,7 +184,7 @@ describe("undo and redo", () => {
     a.actions.startDrag("v2");
     for (let x = 2.1; x < 3; x += 0.1) a.actions.setHandle("v2", [x, 0, 0]);
     a.actions.endDrag();
-    expect(a.store.history.value).toEqual({ undo: "dragging v2", redo: null });
+    expect(a.store.history.value).toEqual({ undo: "dragging v2", redo: null, resettable: true });
     expect(a.actions.undo().ok).toBe(true);
     expect(moved(a)).toEqual(DEFAULT_SCENE);
     expect(a.actions.undo()).toMatchObject({ ok: false });
@@ -262,6 +262,7 @@ describe("undo and redo", () => {
   it("reset goes back to the scene the page was opened with, keeps locked handles, and is undoable", () => {
     const opened = { ...DEFAULT_SCENE, P: [0.2, 0.3, 2] as const };
     const a = app({ preset: null }, opened);
+    expect(a.store.history.value.resettable).toBe(false);
     a.actions.openCase(CASES[1]!);
     a.actions.typeHandle("P", [1, 1, 1]);
     expect(a.actions.resetScene().ok).toBe(true);
@@ -277,6 +278,7 @@ describe("undo and redo", () => {
     locked.actions.resetScene();
     expect(moved(locked).v2).toEqual([3, 0, 0]);
     expect(moved(locked).P).toEqual(DEFAULT_SCENE.P);
+    expect(locked.store.history.value.resettable).toBe(false); // only the locked v2 is off
     expect(app({ lock: ALL }).actions.resetScene()).toMatchObject({ ok: false });
   });
 

@@ -53,10 +53,11 @@ export function mountWelcome(root: HTMLElement, store: Store, actions: Actions):
     actions.goToStep(0);
   });
   dismiss.addEventListener("click", done);
-  // Opening the walkthrough (or presenter mode, or an embed by link) some other way counts too.
+  // Opening the walkthrough some other way (its tab, a key) counts too; presenter mode hides it.
   stop = effect(() => {
     const s = store.settings.value;
-    if (s.step !== null || s.present) done();
+    if (s.step !== null) done();
+    else root.hidden = s.present;
   });
   return () => stop();
 }

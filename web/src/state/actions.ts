@@ -137,13 +137,16 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
   );
   let dragStart: Scene | null = null;
   const history = signal<History<Snapshot>>(EMPTY_HISTORY);
-  const historyView = computed<HistoryView>(() => ({
-    undo: history.value.past.at(-1)?.what ?? null,
-    redo: history.value.future.at(-1)?.what ?? null,
-  }));
   /** What "Reset scene" goes back to: the scene the page was opened with. */
   const opened = initial.scene;
   const openedPreset = initial.settings.preset;
+  const historyView = computed<HistoryView>(() => ({
+    undo: history.value.past.at(-1)?.what ?? null,
+    redo: history.value.future.at(-1)?.what ?? null,
+    resettable: HANDLE_NAMES.some(
+      (name) => !isLocked(settings.value, name) && !sameVec3(opened[name], scene.value[name]),
+    ),
+  }));
 
   const writeSettings = (next: Settings) => {
     if (!sameSettings(next, settings.peek())) settings.value = next;

@@ -12,6 +12,8 @@ import type { SolidState } from "./solid";
 export interface HistoryView {
   readonly undo: string | null;
   readonly redo: string | null;
+  /** Whether Reset scene would move anything (a handle not locked is off the opened scene). */
+  readonly resettable: boolean;
 }
 
 export interface Store {

@@ -80,10 +80,12 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
     theme.hidden = s.present; // presenter mode has its own high-contrast theme
   });
   const stopHistory = effect(() => {
-    const { undo: back, redo: forward } = store.history.value;
+    const { undo: back, redo: forward, resettable } = store.history.value;
+    // aria-disabled, not disabled: the buttons stay in the Tab order as the history changes.
+    reset.setAttribute("aria-disabled", String(!resettable));
     const mac = /Mac|iPhone|iPad/.test(navigator.platform);
-    undo.disabled = back === null;
-    redo.disabled = forward === null;
+    undo.setAttribute("aria-disabled", String(back === null));
+    redo.setAttribute("aria-disabled", String(forward === null));
     undo.title =
       back === null ? "Nothing to undo" : `Undo ${back} (${keyLabel({ keys: ["z"], modifiers: "mod" }, mac)})`;
     redo.title =
