@@ -9,6 +9,14 @@ import type { HandleName, Scene } from "./scene";
 import type { Settings } from "./settings";
 import type { SolidState } from "./solid";
 
+/** What Undo and Redo would bring back, in words ("dragging P"), or null when there is nothing. */
+export interface HistoryView {
+  readonly undo: string | null;
+  readonly redo: string | null;
+  /** Whether Reset scene would move anything (a handle not locked is off the opened scene). */
+  readonly resettable: boolean;
+}
+
 export interface Store {
   readonly scene: ReadonlySignal<Scene>;
   /** Mode, walkthrough step and how the page is shown; in the hash beside the scene. */
@@ -37,4 +45,6 @@ export interface Store {
   readonly sceneArrivals: ReadonlySignal<number>;
   /** The exercise's score so far and its latest answer (actions.answerExercise). */
   readonly exercise: ReadonlySignal<ExerciseState>;
+  /** The undo history, as the toolbar needs it. */
+  readonly history: ReadonlySignal<HistoryView>;
 }
