@@ -16,6 +16,8 @@ import { registerPresenterKeys } from "./present/presenter";
 import { registerOffline } from "./offline/register";
 import { keepScrollersFocusable } from "./a11y/scrollers";
 import { hooksWanted, installHooks, type Hooks } from "./debug/hooks";
+import { webglAvailable } from "./view/webgl";
+import type { ViewHandle } from "./view";
 
 // For public/startup-check.js: the module runs (it warns when a sandbox refuses it).
 document.documentElement.setAttribute("data-app-started", "");
@@ -34,7 +36,9 @@ mountPanelChoice(store);
 // Python first: the worker starts before three.js and KaTeX (separate chunks) are even
 // downloaded, so the runtime loads while the rest of the page is parsed.
 solver = connectSolver(store, actions, hooks ? { onWorker: hooks.onWorker, memoryHook: true } : {});
-const viewChunk = import("./view");
+// Without WebGL three.js is not even downloaded: the flat SVG drawing takes the view's place.
+const webgl = webglAvailable();
+const viewChunk = webgl ? import("./view") : null;
 const panelsChunk = import("./panels");
 const lessonChunk = import("./lesson");
 const solidChunk = import("./lesson/solid-panel");
@@ -45,13 +49,32 @@ mountNotices(byId("notices"), store, actions);
 syncHash(store, actions);
 registerPresenterKeys(store, actions);
 const embed = connectBridge(store, actions);
+hooks?.add({ embed });
 registerOffline(byId("update"));
 keepScrollersFocusable(store);
 
-// Then the view: the scene is draggable while Python is still loading.
-const { mountView } = await viewChunk;
-const view = mountView(byId("stage"), store, actions, { look: theme.look });
-hooks?.add({ view, embed });
+// Then the view: the scene is draggable while Python is still loading. Whatever becomes of the
+// 3D view (no WebGL, a renderer that throws, a chunk that fails to load), the panels, the lesson
+// and the toolbar below still mount, around the flat drawing.
+async function mountAnyView(stage: HTMLElement): Promise<ViewHandle> {
+  let reason = "this browser has WebGL turned off";
+  let detail: string | undefined;
+  if (viewChunk) {
+    try {
+      const { mountView } = await viewChunk;
+      return mountView(stage, store, actions, { look: theme.look });
+    } catch (err) {
+      console.warn("The 3D view could not start; drawing it flat instead.", err);
+      stage.replaceChildren(); // whatever the failed view had put there
+      reason = "WebGL could not start in this browser";
+      detail = err instanceof Error ? err.message : String(err);
+    }
+  }
+  const { mountFlatView } = await import("./view/flat");
+  return mountFlatView(stage, store, actions, { reason, detail });
+}
+const view = await mountAnyView(byId("stage"));
+hooks?.add({ view });
 
 const { mountPanels } = await panelsChunk;
 mountPanels(

@@ -55,6 +55,7 @@ export function tweenCamera(view: ViewHandle, position: Vec3, target: Vec3): Pro
 
 /** The "Face on" button in a corner of the 3D view. */
 export function mountFaceOn(container: HTMLElement, store: Store, view: ViewHandle): () => void {
+  if (view.kind === "flat") return () => {}; // the flat drawing is face-on already
   const button = document.createElement("button");
   button.type = "button";
   button.className = "rt-face-on";

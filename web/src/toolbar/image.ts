@@ -46,7 +46,9 @@ const captionFont = (first: boolean, scale: number) =>
   `${first ? 700 : 500} ${(first ? 18 : 15) * scale}px system-ui, sans-serif`;
 
 export function composeImage(view: ViewHandle, store: Store): HTMLCanvasElement {
-  const { canvas: gl, root } = view.capture();
+  const captured = view.capture();
+  if (!captured) throw new Error("there is no 3D view to save (WebGL is off)");
+  const { canvas: gl, root } = captured;
   const box = root.getBoundingClientRect();
   const scale = gl.width / Math.max(1, box.width);
   const lineHeight = 22 * scale;

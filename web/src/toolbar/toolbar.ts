@@ -55,6 +55,12 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
       say("Python copied: paste it into a notebook.");
     }),
   );
+  if (view.kind === "flat") {
+    // No WebGL canvas to picture: say so on the button rather than fail on a click.
+    const save = share.querySelector<HTMLButtonElement>('[data-testid="save-image"]')!;
+    save.disabled = true;
+    save.title = "Save image needs the 3D view, and WebGL is off in this browser";
+  }
   root.replaceChildren(present, fullscreen, theme, share, status);
 
   const stop = effect(() => {

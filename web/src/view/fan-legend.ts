@@ -6,8 +6,10 @@ import { FAN_CODES, type FanCode } from "../state/fan";
 import { MAX_RAYS } from "../state/settings";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
-import { cssVar } from "../state/palette";
-import { FAN_COLORS } from "./fan";
+import { cssVar, type ColorName } from "../state/palette";
+
+/** Colour token per code, in FAN_CODES order (parallel/degenerate rays have no point to draw). */
+export const FAN_COLORS = ["fanInside", "fanU", "fanV", "fanSum"] as const satisfies readonly ColorName[];
 
 const ROWS: { code: FanCode; text: string; testid: string }[] = [
   { code: "inside", text: "hit: inside the triangle", testid: "inside" },

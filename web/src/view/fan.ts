@@ -6,8 +6,9 @@ import { BufferAttribute, BufferGeometry, Color, Group, Points, PointsMaterial }
 import type { FanResult } from "../state/fan";
 import { colorOf, type ColorName, type ThemeName } from "../state/palette";
 
-/** Colour token per code, in FAN_CODES order (parallel/degenerate rays have no point to draw). */
-export const FAN_COLORS = ["fanInside", "fanU", "fanV", "fanSum"] as const satisfies readonly ColorName[];
+import { FAN_COLORS } from "./fan-legend";
+
+export { FAN_COLORS };
 const STALE_OPACITY = 0.35;
 
 class Cloud {

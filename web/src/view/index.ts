@@ -26,6 +26,8 @@ import { mountFanLegend } from "./fan-legend";
 import { SolidView } from "./solid";
 
 export interface ViewHandle {
+  /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
+  readonly kind: "3d" | "flat";
   /** A handle's centre in viewport CSS pixels (clientX/clientY space), null if behind the camera. */
   screenPosition(name: HandleName): { x: number; y: number } | null;
   /** The camera's unit look direction in world coordinates. */
@@ -37,8 +39,8 @@ export interface ViewHandle {
   setFocus(names: readonly string[]): void;
   /** Hide the crossing point (exercise mode: predict before you see it). */
   showAnswer(visible: boolean): void;
-  /** Renders now and returns the WebGL canvas (readable in this task) and the label layer. */
-  capture(): { canvas: HTMLCanvasElement; root: HTMLElement };
+  /** Renders now and returns the WebGL canvas (readable in this task) and the label layer; null without one. */
+  capture(): { canvas: HTMLCanvasElement; root: HTMLElement } | null;
   /** How finely this machine draws (software renderers draw coarser while something moves). */
   readonly quality: Quality;
   /** Solid mode: how many voxels are drawn (one InstancedMesh). */
@@ -251,6 +253,7 @@ export function mountView(
   const look = new Vector3();
 
   return {
+    kind: "3d",
     quality: stage.quality,
     screenPosition: (name) => handles.screenPosition(stage, name),
     viewDirection() {
