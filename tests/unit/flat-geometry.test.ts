@@ -119,3 +119,17 @@ describe("draggedTo", () => {
     close(p, [1.5, 0.5, 0.5]);
   });
 });
+
+describe("fitLayout without the side view", () => {
+  it("gives the face-on drawing all the height", () => {
+    const points: Vec3[] = [
+      [-1, -1, 0],
+      [1, 1, 2],
+    ];
+    const both = fitLayout(points, { width: 300, height: 200, caption: 20, margin: 20 });
+    const one = fitLayout(points, { width: 300, height: 200, caption: 20, margin: 20, side: false });
+    expect(one.side.height).toBe(0);
+    expect(one.face.height).toBeGreaterThan(both.face.height);
+    expect(fits(one, points, 19)).toBe(true);
+  });
+});

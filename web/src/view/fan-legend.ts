@@ -1,6 +1,7 @@
 // The fan's legend over the stage (mode=fan): what each colour means, in words, with the count
 // of rays, and the number of rays N (1 … 100,000, kept in the hash as rays=N).
 // Plain DOM, text through textContent only.
+import "./fan-legend.css";
 import { effect } from "@preact/signals-core";
 import { FAN_CODES, type FanCode } from "../state/fan";
 import { MAX_RAYS } from "../state/settings";

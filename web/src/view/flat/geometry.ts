@@ -73,6 +73,7 @@ export interface FlatLayout {
   face: { top: number; height: number };
   side: { top: number; height: number };
   width: number;
+  height: number;
 }
 
 export interface FitOptions {
@@ -82,6 +83,8 @@ export interface FitOptions {
   caption: number;
   /** Pixels kept free around the points (handles, labels). */
   margin: number;
+  /** Draw the side view (false: too little height for two drawings, the face-on one takes it all). */
+  side?: boolean;
 }
 
 /**
@@ -89,7 +92,10 @@ export interface FitOptions {
  * top, the side view below it, one scale for both, each as tall as its content needs, the spare
  * height shared out. A span shorter than a fifth of the widest (a flat side view) is widened.
  */
-export function fitLayout(points: readonly Vec3[], { width, height, caption, margin }: FitOptions): FlatLayout {
+export function fitLayout(
+  points: readonly Vec3[],
+  { width, height, caption, margin, side: withSide = true }: FitOptions,
+): FlatLayout {
   // h always spans 0: the side view shows the plane itself.
   const lo = [Infinity, Infinity, 0];
   const hi = [-Infinity, -Infinity, 0];
@@ -108,20 +114,21 @@ export function fitLayout(points: readonly Vec3[], { width, height, caption, mar
     lo[i] = lo[i]! - short / 2;
     hi[i] = hi[i]! + short / 2;
   }
-  const [ds, dt, dh] = [hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!];
+  const [ds, dt] = [hi[0]! - lo[0]!, hi[1]! - lo[1]!];
+  const dh = withSide ? hi[2]! - lo[2]! : 0;
   const usableW = Math.max(1, width - 2 * margin);
-  const usableH = Math.max(1, height - 2 * caption - 4 * margin);
+  const usableH = Math.max(1, height - (withSide ? 2 * caption + 4 * margin : caption + 2 * margin));
   const k = Math.min(usableW / ds, usableH / (dt + dh));
   const spare = Math.max(0, usableH - k * (dt + dh));
   const faceH = k * dt + 2 * margin + spare * (dt / (dt + dh));
-  const sideH = k * dh + 2 * margin + spare * (dh / (dt + dh));
+  const sideH = withSide ? k * dh + 2 * margin + spare * (dh / (dt + dh)) : 0;
   const face = { top: caption, height: faceH };
-  const side = { top: caption + faceH + caption, height: sideH };
+  const side = { top: withSide ? caption + faceH + caption : height, height: sideH };
   const x0 = width / 2 - (k * (lo[0]! + hi[0]!)) / 2;
   // Centred in its box; pixel y grows downwards, t and h upwards.
   const faceY0 = face.top + faceH / 2 + (k * (lo[1]! + hi[1]!)) / 2;
   const sideY0 = side.top + sideH / 2 + (k * (lo[2]! + hi[2]!)) / 2;
-  return { k, x0, faceY0, sideY0, face, side, width };
+  return { k, x0, faceY0, sideY0, face, side, width, height };
 }
 
 /** Frame coordinates → pixels in the face-on drawing. */
@@ -155,7 +162,7 @@ export function fits(L: FlatLayout, points: readonly Vec3[], inset: number): boo
     const [, ys] = sidePx(L, p);
     const inX = x >= inset && x <= L.width - inset;
     const inFace = y >= L.face.top + inset && y <= L.face.top + L.face.height - inset;
-    const inSide = ys >= L.side.top + inset && ys <= L.side.top + L.side.height - inset;
+    const inSide = L.side.height === 0 || (ys >= L.side.top + inset && ys <= L.side.top + L.side.height - inset);
     return inX && inFace && inSide;
   });
 }

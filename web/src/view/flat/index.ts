@@ -8,7 +8,8 @@ import type { Actions } from "../../state/actions";
 import { cssVar, type ColorToken } from "../../state/palette";
 import { handlePosition, type HandleName, type Vec3 } from "../../state/scene";
 import type { Store } from "../../state/store";
-import { mountFanLegend } from "../fan-legend";
+import type { FanResult } from "../../state/fan";
+import { FAN_COLORS, mountFanLegend } from "../fan-legend";
 import type { ViewHandle } from "../index";
 import { cross, draggedValue, normalDisplayLength, snapStep, sub } from "../math";
 import type { Quality } from "../quality";
@@ -29,6 +30,8 @@ const NS = "http://www.w3.org/2000/svg";
 const CAPTION_PX = 22;
 const MARGIN_PX = 26;
 const HANDLE_PX = 9;
+/** Below this height (a small embedded frame) only the face-on drawing is shown. */
+const MIN_TWO_VIEWS_PX = 260;
 /** The ray is drawn this many scene sizes long each way: past any edge of the drawing. */
 const RAY_REACH = 50;
 
@@ -91,6 +94,33 @@ function away(p: [number, number], from: [number, number], gap: number): [number
   const [dx, dy] = [p[0] - from[0], p[1] - from[1]];
   const len = Math.hypot(dx, dy);
   return len < 1 ? [p[0] + gap, p[1] - gap] : [p[0] + (dx / len) * gap, p[1] + (dy / len) * gap + 5];
+}
+
+/**
+ * The fan's crossings on the plane, one path of dots per colour (a dot is a zero-length round
+ * stroke), faint where the plane is crossed behind P, as in the 3D view.
+ */
+function fanPaths(fan: FanResult, current: boolean, px: (p: Vec3) => [number, number]): SVGPathElement[] {
+  const d = FAN_COLORS.map(() => ["", ""]);
+  for (let i = 0; i < fan.count; i++) {
+    const code = fan.code[i]!;
+    if (code >= FAN_COLORS.length) continue; // parallel or degenerate: no crossing to draw
+    const p: Vec3 = [fan.point[3 * i]!, fan.point[3 * i + 1]!, fan.point[3 * i + 2]!];
+    if (!Number.isFinite(p[0])) continue;
+    const [x, y] = px(p);
+    d[code]![fan.behind[i] ? 1 : 0] += `M${x.toFixed(1)} ${y.toFixed(1)}h0`;
+  }
+  return d.flatMap(([ahead, behind], k) =>
+    [ahead, behind].map((path, faint) =>
+      el("path", {
+        d: path || "M0 0",
+        class: "rt-flat-fan",
+        opacity: (faint ? 0.3 : 0.85) * (current ? 1 : 0.5),
+        style: `stroke: ${cssVar(FAN_COLORS[k]!)}`,
+        "data-name": faint ? undefined : `fan-${k}`,
+      }),
+    ),
+  );
 }
 
 /** r beside the middle of its arrow, on the side away from the centroid (and the normal). */
@@ -174,6 +204,8 @@ export function mountFlatView(
     const mode = store.settings.value.mode;
     const dragging = store.dragging.value;
     const shown = answerShown.value;
+    const fan = mode === "fan" ? store.fan.value : null;
+    const fanCurrent = store.fanCurrent.value;
     const { width, height } = size.value;
     svg.setAttribute("viewBox", `0 0 ${width} ${height}`);
     root.dataset.mode = mode;
@@ -199,12 +231,13 @@ export function mountFlatView(
     if (!dragging || !frame || !layout) {
       const fresh = fitLayout(
         world.map((p) => toFrame(next, p)),
-        { width, height, caption: CAPTION_PX, margin: MARGIN_PX },
+        { width, height, caption: CAPTION_PX, margin: MARGIN_PX, side: height >= MIN_TWO_VIEWS_PX },
       );
       const keep =
         frame &&
         layout &&
         layout.width === width &&
+        layout.height === height &&
         sameAxes(frame, next) &&
         layout.k < fresh.k * 1.6 &&
         fits(
@@ -224,7 +257,8 @@ export function mountFlatView(
     drawn.clear();
     const parts: Node[] = [];
     const box = (v: View) => (v === "face" ? L.face : L.side);
-    for (const v of ["face", "side"] as const) {
+    const views: View[] = L.side.height > 0 ? ["face", "side"] : ["face"];
+    for (const v of views) {
       const b = box(v);
       parts.push(el("rect", { x: 1, y: b.top, width: Math.max(0, width - 2), height: b.height, class: "rt-flat-box" }));
       parts.push(
@@ -248,7 +282,7 @@ export function mountFlatView(
     ];
     const reach = (RAY_REACH * extent) / rLen;
 
-    for (const v of ["face", "side"] as const) {
+    for (const v of views) {
       const b = box(v);
       const g = el("svg", { x: 0, y: b.top, width, height: b.height, viewBox: `0 ${b.top} ${width} ${b.height}` });
       g.setAttribute("overflow", "hidden");
@@ -312,6 +346,8 @@ export function mountFlatView(
           }
         }
       }
+
+      if (mode === "fan" && fan && v === "face") g.append(...fanPaths(fan, fanCurrent, px));
 
       // The ray p(α) = P + αr: solid ahead of P, dashed behind it; r as an arrow from P.
       const P = px(scene.P);
@@ -383,7 +419,7 @@ export function mountFlatView(
       parts.push(g);
     }
     // The crossing at the same horizontal place in both drawings: a thin link between them.
-    if (crossing) {
+    if (crossing && views.length === 2) {
       const [xf, yf] = facePx(L, toFrame(F, crossing));
       const [, ys] = sidePx(L, toFrame(F, crossing));
       if (xf > 0 && xf < width)
