@@ -30,6 +30,9 @@ test("the page says why, and Python's verdict and α, u, v equal the WebGL page'
   expect(await viewKind(page)).toBe("flat");
   await expect(page.getByTestId("flat-face-P")).toBeVisible();
   await expect(page.getByTestId("flat-side-P")).toBeVisible();
+  // What needs the 3D view says so instead of failing: no camera to turn, no canvas to save.
+  await expect(page.getByTestId("face-on")).toHaveCount(0);
+  await expect(page.getByTestId("save-image")).toBeDisabled();
   await expectPythonMatches(page);
   const flat = { verdict: await page.getByTestId("verdict").getAttribute("data-value"), ...(await numbers(page)) };
 
