@@ -329,7 +329,10 @@ export function mountFlatView(
             line([Math.min(...ss), centroid[1]], [Math.max(...ss), centroid[1]], "rt-flat-edgeon", "triangle"),
             el(
               "text",
-              { x: Math.max(...ss) + 6, y: centroid[1] + 16, class: "rt-flat-caption" },
+              // Right of the triangle if there is room, else at the drawing's right edge.
+              Math.max(...ss) + 150 < width
+                ? { x: Math.max(...ss) + 6, y: centroid[1] + 16, class: "rt-flat-caption" }
+                : { x: width - 6, y: centroid[1] + 16, class: "rt-flat-caption", "text-anchor": "end" },
               F.degenerate ? "no plane: the triangle is degenerate" : "plane of the triangle",
             ),
           );
@@ -382,7 +385,9 @@ export function mountFlatView(
         });
         const opacity = (late ? 0.45 : 1) * (x!.behind ? 0.4 : 1);
         const group = el("g", { opacity, "data-testid": v === "face" ? "flat-crossing" : undefined }, ring);
-        group.append(label(q[0] + 9, q[1] - 9, "p", "", "point"));
+        // Where p lies under P (r along n), its label goes below, clear of P's.
+        const underP = Math.hypot(q[0] - P[0], q[1] - P[1]) < 16;
+        group.append(label(q[0] + 9, underP ? q[1] + 22 : q[1] - 9, "p", "", "point"));
         g.append(group);
       }
 
