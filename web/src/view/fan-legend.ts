@@ -1,14 +1,17 @@
 // The fan's legend over the stage (mode=fan): what each colour means, in words, with the count
 // of rays, and the number of rays N (1 … 100,000, kept in the hash as rays=N).
 // Plain DOM, text through textContent only.
+import "./fan-legend.css";
 import { effect } from "@preact/signals-core";
 import { coneSpread, FAN_CODES, type FanCode } from "../state/fan";
 import { MAX_CONE, MAX_RAYS } from "../state/settings";
 import type { Vec3 } from "../state/scene";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
-import { cssVar } from "../state/palette";
-import { FAN_COLORS } from "./fan";
+import { cssVar, type ColorName } from "../state/palette";
+
+/** Colour token per code, in FAN_CODES order (parallel/degenerate rays have no point to draw). */
+export const FAN_COLORS = ["fanInside", "fanU", "fanV", "fanSum"] as const satisfies readonly ColorName[];
 
 const ROWS: { code: FanCode; text: string; testid: string }[] = [
   { code: "inside", text: "hit: inside the triangle", testid: "inside" },
