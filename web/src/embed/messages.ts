@@ -1,7 +1,7 @@
 // The postMessage API's messages (README, "Embedding it"): objects whose `type` begins with
 // "raytri:". Inbound ones are validated here with the hash's rules; pure, so it is unit-tested.
 import type { ClosestPoint, Intersection, Result } from "../state/result";
-import { gradeOf, type ExerciseState, type Guess, type LessonStatus } from "../state/exercise";
+import { gradeOf, type ExerciseAnswer, type ExerciseState, type LessonStatus } from "../state/exercise";
 import { checkScenePatch, type HandleName, type Scene, type Vec3 } from "../state/scene";
 import type { Settings } from "../state/settings";
 
@@ -28,18 +28,8 @@ export type Outbound =
   | AnswerMessage;
 
 /** Sent for every answer to the exercise: what was asked, what was said, and the score so far. */
-export interface AnswerMessage {
+export interface AnswerMessage extends ExerciseAnswer {
   type: "raytri:answer";
-  /** 1 for the first question of the session. */
-  question: number;
-  /** The question's scene. */
-  scene: Scene;
-  /** The student's answer, and Python's. */
-  answer: Guess;
-  expected: Guess;
-  right: boolean;
-  /** The harder level's estimate of (u, v), or null. */
-  estimate: { u: number; v: number } | null;
   score: {
     right: number;
     asked: number;
