@@ -64,6 +64,10 @@ function preparePackage(): void {
   writeFileSync(`${LMS}/index.html`, HOST);
 }
 
+// One worker for this file: each worker's beforeAll would unpack into the same folder while
+// another worker's test is served from it.
+test.describe.configure({ mode: "default" });
+
 test.beforeAll(() => {
   test.setTimeout(300_000);
   preparePackage();
