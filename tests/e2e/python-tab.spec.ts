@@ -92,7 +92,7 @@ test("an endless loop is stopped, Python restarts with the shipped solver and th
   await openPythonTab(page);
   await appendToFile(page, "intersect.py", "\nwhile True:\n    pass\n");
   await page.getByTestId("python-run").click();
-  await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "stopped", { timeout: 20_000 });
+  await expect(page.getByTestId("python-status")).toHaveAttribute("data-state", "stopped", { timeout: 45_000 });
   await expect(page.getByTestId("python-status")).toContainText("did not return within");
   await expect(page.getByTestId("engine")).toHaveAttribute("data-state", "ready", { timeout: 60_000 });
   const input = page.getByLabel("P x");

@@ -16,6 +16,7 @@ function setup() {
     onEngine: () => {},
     onResult: (r) => results.push(JSON.stringify(r.scene)),
     solveTimeoutMs: 1000,
+    loadTimeoutMs: 1000,
   });
   const worker = () => workers.at(-1)!;
   worker().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });

@@ -15,6 +15,11 @@ export interface SolverClientOptions {
   onResult: (result: Result) => void;
   /** A solve that takes longer than this is stopped and the worker restarted. */
   solveTimeoutMs?: number;
+  /**
+   * Edited files (import them, then solve once) taking longer than this are stopped likewise:
+   * longer than a solve, since an edit that imports more of numpy unpacks its files first.
+   */
+  loadTimeoutMs?: number;
   /** Start-up (runtime + numpy + solver) longer than this is reported as an error. */
   startTimeoutMs?: number;
   /** More automatic restarts than this within a minute end in the error state (no loop). */
@@ -64,9 +69,11 @@ export class SolverClient {
   private running: "shipped" | "edited" = "shipped";
   private fresh: ((outcome: LoadOutcome) => void) | null = null;
   private readonly solveTimeoutMs: number;
+  private readonly loadTimeoutMs: number;
 
   constructor(options: SolverClientOptions) {
     this.solveTimeoutMs = options.solveTimeoutMs ?? 5000;
+    this.loadTimeoutMs = options.loadTimeoutMs ?? 15_000;
     const fanTimeoutMs = options.fanTimeoutMs ?? 15_000;
     this.link = new WorkerLink({
       createWorker: options.createWorker,
@@ -221,8 +228,8 @@ export class SolverClient {
     this.link.send(
       { type: "load", files: load.files, scene: load.scene },
       {
-        timeoutMs: this.solveTimeoutMs,
-        timeoutWhy: `the solver did not return within ${this.solveTimeoutMs / 1000} s`,
+        timeoutMs: this.loadTimeoutMs,
+        timeoutWhy: `the solver did not return within ${this.loadTimeoutMs / 1000} s`,
         onReply: (reply) => {
           if (reply.type === "loaded") done(reply.ok ? { ok: true } : { ok: false, traceback: reply.traceback });
         },
