@@ -1,5 +1,6 @@
 // The toolbar in the top bar: undo, redo and reset of the scene, presenter mode, fullscreen,
-// theme, sharing (copy link, save image, copy as Python) and the "?" help. Plain buttons, so Tab reaches each; the outcome is said in a status line.
+// theme, sharing (copy link, save image, copy as Python) and the "?" help. Plain buttons, so Tab
+// reaches each; the outcome is said in a status line. On a phone they fold into a menu (menu.ts).
 import { effect } from "@preact/signals-core";
 import { h, setText } from "../ui/dom";
 import type { Actions } from "../state/actions";
@@ -13,6 +14,7 @@ import { permalink } from "./link";
 import { pythonSnippet } from "./python";
 import { mountHelp } from "./help";
 import { keyLabel } from "../inputs/shortcuts";
+import { foldMenu } from "./menu";
 
 const THEME_LABEL = { light: "Theme: light", dark: "Theme: dark", auto: "Theme: auto" } as const;
 
@@ -76,7 +78,12 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
     save.disabled = true;
     save.title = "Save image needs the 3D view, and WebGL is off in this browser";
   }
-  root.replaceChildren(history, present, fullscreen, theme, share, helpButton, status);
+  // On a phone all of it sits behind one "☰ Menu" button; the status line goes with it.
+  const menu = foldMenu(root);
+  menu.panel.append(history, present, fullscreen, theme, share, helpButton, status);
+  // These change the whole page: the menu gets out of the way (help keeps it, to hand focus back).
+  for (const b of [present, fullscreen]) b.addEventListener("click", () => menu.close());
+  root.replaceChildren(menu.button, menu.panel);
 
   const stop = effect(() => {
     const s = store.settings.value;
@@ -103,6 +110,7 @@ export function mountToolbar(root: HTMLElement, store: Store, actions: Actions, 
     stop();
     stopHistory();
     help.dispose();
+    menu.dispose();
     clearTimeout(clear);
     root.replaceChildren();
   };
