@@ -92,6 +92,79 @@ test("one finger on the background orbits, two fingers zoom; the scene stays put
   expect(await currentScene(page)).toEqual(scene);
 });
 
+test("the top bar is one row and a mode switch; the toolbar folds into a menu that a tap or the keyboard opens", async ({
+  page,
+}) => {
+  await openApp(page);
+  const header = (await page.locator("header.topbar").boundingBox())!;
+  expect(header.y + header.height).toBeLessThanOrEqual(844 * 0.15);
+  const menu = page.getByTestId("toolbar-menu");
+  await expect(page.getByTestId("theme-toggle")).toBeHidden(); // folded away
+
+  // A tap opens it; its buttons work; a tap outside closes it.
+  await menu.tap();
+  await expect(menu).toHaveAttribute("aria-expanded", "true");
+  for (const id of ["undo", "redo", "reset-scene", "present-toggle", "fullscreen", "copy-link", "help-open"])
+    await expect(page.getByTestId(id)).toBeVisible();
+  const label = await page.getByTestId("theme-toggle").textContent();
+  await page.getByTestId("theme-toggle").tap();
+  await expect(page.getByTestId("theme-toggle")).not.toHaveText(label!);
+  await expect(page.getByTestId("theme-toggle")).toBeVisible(); // it stays open for the next tap
+  const view = (await page.getByTestId("view").boundingBox())!;
+  await page.touchscreen.tap(view.x + 20, view.y + view.height - 20);
+  await expect(menu).toHaveAttribute("aria-expanded", "false");
+  await expect(page.getByTestId("theme-toggle")).toBeHidden();
+
+  // By keyboard: Enter opens, Tab walks in, Enter presses, Esc closes and hands focus back.
+  await menu.focus();
+  await page.keyboard.press("Enter");
+  await expect(page.getByTestId("undo")).toBeVisible();
+  await page.keyboard.press("Tab");
+  await expect(page.getByTestId("undo")).toBeFocused();
+  const before = await page.locator("html").getAttribute("data-theme");
+  await page.getByTestId("theme-toggle").focus();
+  await page.keyboard.press("Enter");
+  await expect(page.locator("html")).not.toHaveAttribute("data-theme", before!);
+  await page.screenshot({ path: test.info().outputPath("phone-menu-390x844.png") });
+  await page.keyboard.press("Escape");
+  await expect(page.getByTestId("undo")).toBeHidden();
+  await expect(menu).toBeFocused();
+
+  // The help dialog opens from the menu and closes back into it.
+  await menu.tap();
+  await page.getByTestId("help-open").tap();
+  await expect(page.getByTestId("help-close")).toBeVisible();
+  await page.keyboard.press("Escape");
+  await expect(page.getByTestId("help-close")).toBeHidden();
+  await expect(page.getByTestId("help-open")).toBeVisible();
+});
+
+test("every button of the top bar, the menu, the lesson tabs and the walkthrough is a 44 px target", async ({
+  page,
+}) => {
+  await openApp(page, "#step=3");
+  await expect(page.getByTestId("walkthrough")).toBeVisible();
+  await page.getByTestId("toolbar-menu").tap();
+  const selector = [
+    ".topbar button",
+    '[data-testid="toolbar-menu-panel"] button',
+    ".lesson-tabs button",
+    ".wt-nav button",
+  ].join(", ");
+  const small: string[] = [];
+  let measured = 0;
+  for (const b of await page.locator(selector).all()) {
+    if (!(await b.isVisible())) continue;
+    const box = (await b.boundingBox())!;
+    measured++;
+    if (box.width < 44 || box.height < 44)
+      small.push(`${(await b.getAttribute("data-testid")) ?? (await b.textContent())}: ${box.width}×${box.height}`);
+  }
+  expect(small).toEqual([]);
+  // 4 modes, the menu and its 10 buttons, 4 tabs, Previous, Next and 13 step dots
+  expect(measured).toBeGreaterThanOrEqual(30);
+});
+
 test.describe("landscape", () => {
   test.use({ viewport: { width: 844, height: 390 } });
   test("fits the width, shows the verdict, and a finger still drags", async ({ page }) => {
