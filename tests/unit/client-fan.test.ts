@@ -29,6 +29,7 @@ function setup(heartbeatMs = 0) {
     onResult: () => undefined,
     onFan: (f) => fans.push(f),
     solveTimeoutMs: 1000,
+    loadTimeoutMs: 1000,
     fanTimeoutMs: 2000,
     heartbeatMs,
   });
@@ -114,7 +115,7 @@ describe("SolverClient heartbeat", () => {
     t.ready();
     vi.advanceTimersByTime(100); // a ping goes out…
     void t.client.loadSolver({ "intersect.py": "while True: pass" }, at(1)); // …then a long load
-    vi.advanceTimersByTime(900); // far past 3 missed beats, but under the 1 s solve timeout
+    vi.advanceTimersByTime(900); // far past 3 missed beats, but under the 1 s load timeout
     expect(t.workers).toHaveLength(1);
     vi.advanceTimersByTime(200); // the load's watchdog, not the heartbeat, stops it
     expect(t.workers).toHaveLength(2);
