@@ -29,6 +29,11 @@ interface CrossingsJob {
   mesh: MeshData;
 }
 
+interface ClosestJob {
+  P: Vec3;
+  mesh: MeshData;
+}
+
 interface VoxelJob {
   n: number;
   mesh: MeshData;
@@ -122,7 +127,7 @@ export function connectSolid(store: Store, actions: Actions, client: SolverClien
     timeoutWhy: "voxelizing took longer than 120 s",
   });
 
-  const closest = client.channel<CrossingsJob>({
+  const closest = client.channel<ClosestJob>({
     same: (a, b) => a.mesh === b.mesh && sameVec3(a.P, b.P),
     request: ({ P }) => ({ request: { type: "mesh-closest", P } }),
     onReply: (job, reply) => {
@@ -164,7 +169,7 @@ export function connectSolid(store: Store, actions: Actions, client: SolverClien
       return;
     }
     crossings.request({ P, r, mesh });
-    closest.request({ P, r, mesh });
+    closest.request({ P, mesh });
   });
 
   return {

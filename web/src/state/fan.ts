@@ -66,6 +66,10 @@ export function coneSpread(scene: Scene, axis: Vec3): number {
   return Math.min(MAX_SPREAD, 1.25 * widest);
 }
 
+/** The half-angle in degrees of the cone fitted to the triangle (what cone=null shoots). */
+export const fittedConeDegrees = (scene: Scene): number =>
+  (Math.atan(coneSpread(scene, normalize(scene.r))) * 180) / Math.PI;
+
 /** Two unit vectors perpendicular to the unit vector `a` and to each other. */
 function perpendiculars(a: Vec3): [Vec3, Vec3] {
   const helper: Vec3 = Math.abs(a[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];

@@ -3,9 +3,8 @@
 // Plain DOM, text through textContent only.
 import "./fan-legend.css";
 import { effect } from "@preact/signals-core";
-import { coneSpread, FAN_CODES, type FanCode } from "../state/fan";
+import { FAN_CODES, fittedConeDegrees, type FanCode } from "../state/fan";
 import { MAX_CONE, MAX_RAYS } from "../state/settings";
-import type { Vec3 } from "../state/scene";
 import type { Actions } from "../state/actions";
 import type { Store } from "../state/store";
 import { cssVar, type ColorName } from "../state/palette";
@@ -20,11 +19,6 @@ const ROWS: { code: FanCode; text: string; testid: string }[] = [
   { code: "u + v > 1", text: "miss: u + v > 1", testid: "sum-above-one" },
   { code: "parallel", text: "parallel to the plane", testid: "parallel" },
 ];
-
-const unit = (r: Vec3): Vec3 => {
-  const length = Math.hypot(...r);
-  return [r[0] / length, r[1] / length, r[2] / length];
-};
 
 export function mountFanLegend(root: HTMLElement, store: Store, actions: Actions): () => void {
   const box = document.createElement("div");
@@ -103,7 +97,7 @@ export function mountFanLegend(root: HTMLElement, store: Store, actions: Actions
     const { rays, cone: degrees } = store.settings.value;
     const scene = store.scene.value;
     if (document.activeElement !== input) input.value = String(rays);
-    const fitted = (Math.atan(coneSpread(scene, unit(scene.r))) * 180) / Math.PI;
+    const fitted = fittedConeDegrees(scene);
     if (document.activeElement !== cone) cone.value = String(Math.round(degrees ?? fitted));
     coneText.textContent = degrees === null ? ` ${Math.round(fitted)}° (fitted to the triangle)` : ` ${degrees}°`;
     auto.disabled = degrees === null;
