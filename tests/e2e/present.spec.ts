@@ -52,25 +52,36 @@ test("present=1 in the link opens presenter mode; F asks for fullscreen and F le
   await expect.poll(() => page.evaluate(() => document.fullscreenElement !== null)).toBe(false);
 });
 
+// Tags every control a user can Tab to with a stable probe number (the text of a panel changes as Python
+// answers, and a box that scrolls is a focus stop only while it overflows), presses Tab until each was
+// focused, and returns the controls never reached that are still focus stops at the end.
+async function unreachedByTab(page: import("./test").Page, selector: string): Promise<string[]> {
+  const count = await page.evaluate((sel) => {
+    const els = [...document.querySelectorAll<HTMLElement>(sel)].filter(
+      (el) => el.offsetParent !== null && !(el as HTMLButtonElement).disabled && el.tabIndex >= 0,
+    );
+    els.forEach((el, i) => (el.dataset.tabProbe = String(i)));
+    return els.length;
+  }, selector);
+  expect(count).toBeGreaterThanOrEqual(3);
+  const reached = new Set<string>();
+  for (let i = 0; i < 100 && reached.size < count; i++) {
+    await page.keyboard.press("Tab");
+    const probe = await page.evaluate(() => (document.activeElement as HTMLElement | null)?.dataset.tabProbe);
+    if (probe !== undefined) reached.add(probe);
+  }
+  return page.evaluate(
+    (seen) =>
+      [...document.querySelectorAll<HTMLElement>("[data-tab-probe]")]
+        .filter((el) => !seen.includes(el.dataset.tabProbe!) && el.offsetParent !== null && el.tabIndex >= 0)
+        .map((el) => el.dataset.testid ?? el.textContent?.trim().slice(0, 60) ?? el.tagName),
+    [...reached],
+  );
+}
+
 test("Tab reaches every control in presenter mode, and Enter on the focused button leaves it", async ({ page }) => {
   await openApp(page, "#present=1");
-  const visibleControls = await page.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>("button, input, a[href], [tabindex]")]
-      .filter((el) => el.offsetParent !== null && !(el as HTMLButtonElement).disabled && el.tabIndex >= 0)
-      .map((el) => el.dataset.testid ?? el.textContent?.trim() ?? el.tagName),
-  );
-  expect(visibleControls.length).toBeGreaterThanOrEqual(3);
-  const reached = new Set<string>();
-  for (let i = 0; i < 80 && !visibleControls.every((c) => reached.has(c)); i++) {
-    await page.keyboard.press("Tab");
-    reached.add(
-      await page.evaluate(() => {
-        const el = document.activeElement as HTMLElement | null;
-        return el?.dataset.testid ?? el?.textContent?.trim() ?? el?.tagName ?? "";
-      }),
-    );
-  }
-  for (const control of visibleControls) expect(reached).toContain(control);
+  expect(await unreachedByTab(page, "button, input, a[href], [tabindex]")).toEqual([]);
   // keyboard only: focus the presenter button and press Enter
   await page.getByTestId("present-toggle").focus();
   await page.keyboard.press("Enter");
@@ -79,23 +90,7 @@ test("Tab reaches every control in presenter mode, and Enter on the focused butt
 
 test("Tab reaches every control of the normal page too", async ({ page }) => {
   await openApp(page);
-  const controls = await page.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>("button, input")]
-      .filter((el) => el.offsetParent !== null)
-      .map((el) => el.dataset.testid ?? el.textContent?.trim() ?? ""),
-  );
-  const reached: string[] = [];
-  // (boxes that scroll are focus stops too, so keep going until every control was reached)
-  for (let i = 0; i < 80 && !controls.every((c) => reached.includes(c)); i++) {
-    await page.keyboard.press("Tab");
-    reached.push(
-      await page.evaluate(() => {
-        const el = document.activeElement as HTMLElement | null;
-        return el?.dataset.testid ?? el?.textContent?.trim() ?? "";
-      }),
-    );
-  }
-  for (const control of controls) expect(reached).toContain(control);
+  expect(await unreachedByTab(page, "button, input")).toEqual([]);
 });
 
 test("a focused handle moves with the arrow keys (Shift: larger steps; Alt+↑/↓: depth)", async ({ page }) => {
