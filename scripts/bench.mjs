@@ -11,6 +11,7 @@ import { join } from "node:path";
 import { chromium } from "playwright-core";
 import { args as chromiumArgs, executablePath } from "./chromium.mjs";
 import { serveDist } from "./serve-dist.mjs";
+import { sphereStl } from "./sphere-stl.mjs";
 
 const RUNS = Number(process.argv[process.argv.indexOf("--runs") + 1]) || 5;
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -266,30 +267,6 @@ for (const n of [128, 256]) {
 
 // A 1,000,000-triangle binary STL (a UV sphere) opened by the file picker and voxelized at 64³:
 // the longest main-thread task meanwhile says whether the page froze.
-function sphereStl(rings, segments) {
-  const count = 2 * segments * (rings - 1);
-  const out = Buffer.alloc(84 + 50 * count);
-  out.writeUInt32LE(count, 80);
-  const at = (i, j) => {
-    const t = (Math.PI * i) / rings;
-    const p = (2 * Math.PI * (j % segments)) / segments;
-    return [Math.sin(t) * Math.cos(p), Math.sin(t) * Math.sin(p), Math.cos(t)];
-  };
-  let o = 84;
-  const facet = (a, b, c) => {
-    o += 12; // normal 0 0 0
-    for (const v of [a, b, c]) for (const x of v) (out.writeFloatLE(x, o), (o += 4));
-    o += 2;
-  };
-  for (let j = 0; j < segments; j++) facet(at(0, 0), at(1, j), at(1, j + 1));
-  for (let i = 1; i < rings - 1; i++)
-    for (let j = 0; j < segments; j++) {
-      facet(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      facet(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  for (let j = 0; j < segments; j++) facet(at(rings - 1, j), at(rings, 0), at(rings - 1, j + 1));
-  return out.subarray(0, o);
-}
 const bigStl = sphereStl(501, 1000);
 const bigFaces = bigStl.readUInt32LE(80);
 await page.evaluate(() => {
@@ -298,8 +275,17 @@ await page.evaluate(() => {
     for (const e of list.getEntries()) window.__longest = Math.max(window.__longest, e.duration);
   }).observe({ type: "longtask" });
 });
+// Served and picked in the page (setInputFiles would itself freeze the page while it decodes 50 MB).
+await page.route("**/__sphere.stl", (route) => route.fulfill({ body: bigStl, contentType: "model/stl" }));
 const bigStart = Date.now();
-await page.getByTestId("solid-file").setInputFiles({ name: "sphere.stl", mimeType: "model/stl", buffer: bigStl });
+await page.evaluate(async () => {
+  const blob = await (await fetch("./__sphere.stl")).blob();
+  const picked = new DataTransfer();
+  picked.items.add(new File([blob], "sphere.stl", { type: "model/stl" }));
+  const input = document.querySelector('[data-testid="solid-file"]');
+  input.files = picked.files;
+  input.dispatchEvent(new Event("change", { bubbles: true }));
+});
 await page.waitForFunction((m) => window.__raytri.store.solid.value.mesh?.indices.length === 3 * m, bigFaces, {
   timeout: 300_000,
 });

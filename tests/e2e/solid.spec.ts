@@ -3,6 +3,7 @@
 // shared edge counted twice by the naive inclusive test.
 import { expect, test, type Page } from "./test";
 import { openApp, pageErrors } from "./app";
+import { sphereStl } from "../../scripts/sphere-stl.mjs";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -32,7 +33,7 @@ function tetraStl(name = "tetra"): string {
 type Hooks = {
   __raytri: {
     store: { solid: { value: { mesh: { name: string; indices: Uint32Array } | null; voxels: unknown } } };
-    view: { voxelCount(): number };
+    view: { voxelCount(): number; solidDrawnFaces(): number; quality: { software: boolean } };
   };
 };
 
@@ -115,6 +116,41 @@ test("your own STL by the file picker and by drop; a bad file is refused and the
   await page.locator("#stage").dispatchEvent("drop", { dataTransfer: transfer });
   await expect.poll(() => meshFaces(page)).toEqual({ name: "file", faces: 4 });
   await expect(page.getByTestId("solid-status")).toContainText("dropped.stl");
+});
+
+test("a mesh bigger than a software renderer draws at speed is drawn from a simplified copy, and all of it counts", async ({
+  page,
+}) => {
+  test.setTimeout(180_000); // two 60,000-face meshes read, simplified and drawn
+  await openApp(page, "#P=0,0,0.1&r=0.1,0.2,1&mode=solid&mesh=cube");
+  // Headless Chromium draws with SwiftShader: 50,000 faces at most.
+  expect(await page.evaluate(() => (window as unknown as Hooks).__raytri.view.quality.software)).toBe(true);
+  await page
+    .getByTestId("solid-file")
+    .setInputFiles({ name: "sphere.stl", mimeType: "model/stl", buffer: sphereStl(101, 300) });
+  await expect.poll(() => meshFaces(page), { timeout: 60_000 }).toEqual({ name: "file", faces: 60_000 });
+  const note = page.getByTestId("solid-drawn");
+  await expect(note).toHaveAttribute("data-final", "true", { timeout: 60_000 });
+  await expect(note).toBeVisible();
+  await expect(note).toHaveText(/^Drawn from [\d,]+ of 60,000 triangles, to keep the view quick; every crossing/);
+  const drawn = Number(await note.getAttribute("data-faces"));
+  expect(drawn).toBeGreaterThan(10_000);
+  expect(drawn).toBeLessThanOrEqual(50_000);
+  expect(await page.evaluate(() => (window as unknown as Hooks).__raytri.view.solidDrawnFaces())).toBe(drawn);
+  // Python counts with every face: from the centre, one crossing ahead.
+  await expect(parity(page)).toHaveText("P is inside: 1 crossing ahead (odd)");
+  // A small mesh is drawn whole, and the note goes.
+  await page.getByTestId("solid-mesh").selectOption("cube");
+  await expect.poll(() => meshFaces(page)).toEqual({ name: "cube", faces: 48 });
+  await expect(note).toBeHidden();
+  expect(await page.evaluate(() => (window as unknown as Hooks).__raytri.view.solidDrawnFaces())).toBe(48);
+  // Out of solid mode the note never shows.
+  await page
+    .getByTestId("solid-file")
+    .setInputFiles({ name: "sphere.stl", mimeType: "model/stl", buffer: sphereStl(101, 300) });
+  await expect(note).toHaveAttribute("data-final", "true", { timeout: 60_000 });
+  await page.getByTestId("mode-ray").click();
+  await expect(note).toBeHidden();
 });
 
 test("voxelize: instances drawn and Python's time shown", async ({ page }) => {

@@ -25,6 +25,7 @@ import { applyLook, type ViewLook } from "./theme";
 import type { ReadonlySignal } from "@preact/signals-core";
 import { FanView } from "./fan";
 import { mountFanLegend } from "./fan-legend";
+import { drawFaceLimit } from "./simplify-math";
 import { SolidView } from "./solid";
 
 export interface ViewHandle {
@@ -49,6 +50,8 @@ export interface ViewHandle {
   distanceRegion(): string | null;
   /** Solid mode: how many voxels are drawn (one InstancedMesh). */
   voxelCount(): number;
+  /** Solid mode: how many of the mesh's faces are drawn (a simplified copy stands in for a big mesh). */
+  solidDrawnFaces(): number;
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
   drawnColor(name: string): string | null;
   dispose(): void;
@@ -83,7 +86,11 @@ export function mountView(
   stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
   stage.scene.add(distance.group, regions.group);
-  const solid = new SolidView();
+  const solid = new SolidView({
+    faceLimit: drawFaceLimit(stage.quality.software),
+    noteRoot: stage.root,
+    redraw: () => stage.requestRender(),
+  });
   stage.scene.add(solid.group);
   const answerShown = signal(true);
 
@@ -137,7 +144,7 @@ export function mountView(
       const drawn = [solidMode, mesh, answer, voxels, voxelSlice, closest, naive];
       if (drawnSolid.length && drawn.every((x, i) => x === drawnSolid[i])) return;
       drawnSolid = drawn;
-      solid.group.visible = solidMode;
+      solid.setShown(solidMode);
       for (const group of [triangle.group, normal.group]) group.visible = !solidMode;
       for (const name of ["v1", "v2", "v3"] as const) handles.setShown(name, !solidMode);
       solid.setMesh(mesh);
@@ -296,6 +303,7 @@ export function mountView(
       stage.root.dataset.focus = names.join(" ");
     },
     voxelCount: () => solid.voxelCount,
+    solidDrawnFaces: () => solid.drawnFaces,
     distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;

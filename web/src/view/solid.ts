@@ -2,6 +2,7 @@
 // of the line P + αr with it, numbered in α order (entering and leaving in two colours, those
 // behind P faint), and the voxel grid as one InstancedMesh.
 import {
+  Box3,
   BoxGeometry,
   BufferAttribute,
   BufferGeometry,
@@ -18,6 +19,7 @@ import {
   MeshBasicMaterial,
   MeshLambertMaterial,
   PlaneGeometry,
+  Sphere,
   SphereGeometry,
   Vector3,
   WireframeGeometry,
@@ -32,6 +34,7 @@ import {
   type VoxelGrid,
   type VoxelLayers,
 } from "../state/solid";
+import { DrawCopier } from "./draw-copy";
 import { makeLabel } from "./labels";
 import type { Stage } from "./stage";
 import { themed } from "./theme";
@@ -43,8 +46,19 @@ const CREASES_UP_TO = 200_000;
 const MARK_PX = 6;
 const BEHIND_OPACITY = 0.3;
 
+export interface SolidViewOptions {
+  /** The most faces drawn as they are; a larger mesh is drawn from a simplified copy. */
+  faceLimit: number;
+  /** Where the line saying a copy is drawn goes (the stage's overlay). */
+  noteRoot: HTMLElement;
+  /** Asks for a frame: a copy arrives between frames. */
+  redraw: () => void;
+}
+
 export class SolidView {
   readonly group = new Group();
+  private readonly copier = new DrawCopier();
+  private readonly note: HTMLElement;
   private readonly faceMaterial = themed(
     new MeshLambertMaterial({ transparent: true, opacity: 0.22, side: DoubleSide, depthWrite: false }),
     { color: "solid" },
@@ -83,7 +97,12 @@ export class SolidView {
   );
   private readonly closestLabel = makeLabel("nearest", { color: "point", symbol: false, className: "rt-label--ne" });
 
-  constructor() {
+  constructor(private readonly options: SolidViewOptions) {
+    this.note = document.createElement("p");
+    this.note.className = "rt-solid-drawn";
+    this.note.dataset.testid = "solid-drawn";
+    this.note.hidden = true;
+    options.noteRoot.append(this.note);
     this.group.name = "solid";
     this.marksGroup.name = "solid-crossings";
     this.group.add(this.marksGroup);
@@ -99,6 +118,10 @@ export class SolidView {
   setMesh(mesh: MeshData | null): void {
     if (mesh === this.shownMesh) return;
     this.shownMesh = mesh;
+    this.copier.cancel();
+    delete this.note.dataset.faces;
+    delete this.note.dataset.final;
+    this.say("");
     for (const old of [this.faces, this.edges]) {
       if (!old) continue;
       this.group.remove(old);
@@ -106,20 +129,81 @@ export class SolidView {
     }
     this.faces = this.edges = null;
     if (!mesh) return;
+    const faces = mesh.indices.length / 3;
     const geometry = new BufferGeometry();
     geometry.setAttribute("position", new BufferAttribute(mesh.positions, 3));
-    geometry.setIndex(new BufferAttribute(mesh.indices, 1));
-    geometry.computeVertexNormals();
     this.faces = new Mesh(geometry, this.faceMaterial);
     this.faces.name = "solid-faces";
     this.faces.renderOrder = 2;
     this.group.add(this.faces);
-    const faces = mesh.indices.length / 3;
+    if (faces > this.options.faceLimit) {
+      this.faces.visible = false; // (unindexed, its positions would draw as stray triangles)
+      this.drawCopy(mesh, this.faces);
+      return;
+    }
+    geometry.setIndex(new BufferAttribute(mesh.indices, 1));
+    geometry.computeVertexNormals();
     if (faces > CREASES_UP_TO) return;
     const lines = faces <= ALL_EDGES_UP_TO ? new WireframeGeometry(geometry) : new EdgesGeometry(geometry, 20);
     this.edges = new LineSegments(lines, this.edgeMaterial);
     this.edges.name = "solid-edges";
     this.group.add(this.edges);
+  }
+
+  /** Faces drawn of the shown mesh (fewer than it has while a simplified copy stands in). */
+  get drawnFaces(): number {
+    const index = this.faces?.geometry.getIndex();
+    return index ? index.count / 3 : 0;
+  }
+
+  private drawCopy(mesh: MeshData, drawing: Mesh): void {
+    const faces = mesh.indices.length / 3;
+    const all = faces.toLocaleString("en-US");
+    this.say(`Drawing a simplified copy of the ${all} triangles…`);
+    this.copier.request(
+      mesh.positions,
+      mesh.indices,
+      this.options.faceLimit,
+      ({ indices, normals, final }) => {
+        // A new geometry for each copy: the one before frees its GPU buffers.
+        const copy = new BufferGeometry();
+        copy.setAttribute("position", new BufferAttribute(mesh.positions, 3));
+        copy.setAttribute("normal", new BufferAttribute(normals, 3));
+        copy.setIndex(new BufferAttribute(indices, 1));
+        // Culling's bounds from the mesh's own (three would loop over every vertex for them).
+        copy.boundingBox = new Box3(new Vector3(...mesh.bounds[0]), new Vector3(...mesh.bounds[1]));
+        copy.boundingSphere = copy.boundingBox.getBoundingSphere(new Sphere());
+        drawing.geometry.dispose();
+        drawing.geometry = copy;
+        drawing.visible = true;
+        this.note.dataset.faces = String(indices.length / 3);
+        this.note.dataset.final = String(final);
+        this.say(
+          `Drawn from ${(indices.length / 3).toLocaleString("en-US")} of ${all} triangles, to keep the view ` +
+            "quick; every crossing, voxel and distance uses all of them.",
+        );
+        this.options.redraw();
+      },
+      () => {
+        // No worker here: draw it whole, slow as that is.
+        drawing.geometry.setIndex(new BufferAttribute(mesh.indices, 1));
+        drawing.geometry.computeVertexNormals();
+        drawing.visible = true;
+        this.say("");
+        this.options.redraw();
+      },
+    );
+  }
+
+  /** Shows or hides the whole drawing (solid mode on or off). */
+  setShown(on: boolean): void {
+    this.group.visible = on;
+    this.note.hidden = !on || this.note.textContent === "";
+  }
+
+  private say(text: string): void {
+    this.note.textContent = text;
+    this.note.hidden = text === "" || !this.group.visible;
   }
 
   /** Marks Python's crossings in α order; `naive` marks every boundary hit as counted. */
@@ -264,6 +348,8 @@ export class SolidView {
 
   dispose(): void {
     this.setMesh(null);
+    this.copier.dispose();
+    this.note.remove();
     this.setCrossings(null, false);
     this.setVoxels(null);
     this.markGeometry.dispose();

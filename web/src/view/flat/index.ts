@@ -507,6 +507,7 @@ export function mountFlatView(
     },
     capture: () => null,
     voxelCount: () => 0,
+    solidDrawnFaces: () => 0,
     distanceRegion: () => null,
     drawnColor(name) {
       const node = svg.querySelector(`[data-name="${CSS.escape(name)}"]`);

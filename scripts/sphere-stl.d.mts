@@ -1,0 +1,1 @@
+export function sphereStl(rings: number, segments: number): Buffer;
