@@ -862,24 +862,25 @@ def crossings(P: object, r: object, vertices: object, faces: object) -> Crossing
 
 def _crossings(P: np.ndarray, r: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> Crossings:
     """Do the work of :func:`crossings`."""
-    # The lecture's system [−r e12 e13][α u v]ᵀ = P − v1 for every face at once, by its
+    # Only faces whose projected box holds the line can be crossed: the rest cost nothing more.
+    sel = np.flatnonzero(_near_line(P, r, vertices, faces))
+    # The lecture's system [−r e12 e13][α u v]ᵀ = P − v1 for all of them at once, by its
     # inverse in closed form (Cramer's rule, det = det[−r e12 e13] = −r·n), on one
     # contiguous array per coordinate.
+    near = faces[sel]
     cols = vertices.T
-    v1 = [cols[i][faces[:, 0]] for i in range(3)]
-    e12 = [cols[i][faces[:, 1]] - v1[i] for i in range(3)]
-    e13 = [cols[i][faces[:, 2]] - v1[i] for i in range(3)]
+    v1 = [cols[i][near[:, 0]] for i in range(3)]
+    e12 = [cols[i][near[:, 1]] - v1[i] for i in range(3)]
+    e13 = [cols[i][near[:, 2]] - v1[i] for i in range(3)]
     T = [P[i] - v1[i] for i in range(3)]
     n = _cross3(e12, e13)
     with np.errstate(divide="ignore", invalid="ignore"):
         det = -(n[0] * r[0] + n[1] * r[1] + n[2] * r[2])
-        alpha_all = (n[0] * T[0] + n[1] * T[1] + n[2] * T[2]) / det
+        alpha_near = (n[0] * T[0] + n[1] * T[1] + n[2] * T[2]) / det
         q = _cross3(T, e13)
-        u_all = -(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) / det
+        u_near = -(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) / det
         q = _cross3(e12, T)
-        v_all = -(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) / det
-    near = _near_line(P, r, vertices, faces)
-    sel = np.flatnonzero(near)
+        v_near = -(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) / det
     a, b, c = (vertices[faces[sel, i]] for i in range(3))
     A, B, C = a - P, b - P, c - P
     # The edge signs det[r, a − P, b − P] = (r × A)·B, and r·n, n·(P − v1), in float64
@@ -912,14 +913,12 @@ def _crossings(P: np.ndarray, r: np.ndarray, vertices: np.ndarray, faces: np.nda
     if len(flat) and not on_surface:
         on_surface = bool(np.any(_on_triangles(a[flat], b[flat], c[flat], P)))
     hit = np.flatnonzero(closed)
-    alpha = alpha_all[sel[hit]]
-    order = hit[np.lexsort((sel[hit], alpha))]
-    face = sel[order]
+    order = hit[np.lexsort((sel[hit], alpha_near[hit]))]
     return Crossings(
-        triangle=face,
-        alpha=alpha_all[face],
-        u=u_all[face],
-        v=v_all[face],
+        triangle=sel[order],
+        alpha=alpha_near[order],
+        u=u_near[order],
+        v=v_near[order],
         entering=rn[order] < 0,
         boundary=boundary[order],
         counted=owned[order],
