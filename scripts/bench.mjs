@@ -11,7 +11,7 @@ import { join } from "node:path";
 import { chromium } from "playwright-core";
 import { args as chromiumArgs, executablePath } from "./chromium.mjs";
 import { serveDist } from "./serve-dist.mjs";
-import { sphereStl } from "./sphere-stl.mjs";
+import { benchSolid, solidRows } from "./bench-solid.mjs";
 
 const RUNS = Number(process.argv[process.argv.indexOf("--runs") + 1]) || 5;
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -236,70 +236,7 @@ for (let i = 0; i < 3; i++)
     ),
   );
 
-// Solid mode: the bunny's crossings per drag position (Python's own time in the worker) and the
-// voxel grid at 128³ and 256³ (from the click to the grid on screen, and Python's share).
-await page.goto(`${server.url}#mode=solid&mesh=bunny&P=0,0.1,0&r=0.3,0.2,1`);
-await page.reload();
-await page.waitForFunction(() => window.__raytri.store.solid.value.crossings, undefined, { timeout: 120_000 });
-const crossingsMs = [];
-for (let i = 0; i < 30; i++) {
-  const P = [-0.05 + 0.004 * i, 0.1, 0.01 * (i % 7)];
-  await page.evaluate((P) => window.__raytri.actions.setScene({ P }), P);
-  await page.waitForFunction((x) => window.__raytri.store.solid.value.crossings?.P[0] === x, P[0], { timeout: 60_000 });
-  crossingsMs.push(await page.evaluate(() => window.__raytri.store.solid.value.crossings.seconds * 1000));
-}
-await page.getByText("Voxelize", { exact: true }).first().click();
-const voxels = {};
-for (const n of [128, 256]) {
-  await page.getByTestId("voxel-n").fill(String(n));
-  const t = Date.now();
-  await page.getByTestId("voxelize").click();
-  await page.waitForFunction(
-    (n) => document.querySelector('[data-testid="voxel-status"]')?.textContent?.startsWith(`${n}³ grid`),
-    n,
-    { timeout: 300_000 },
-  );
-  voxels[n] = {
-    wall: Date.now() - t,
-    python: Number(await page.getByTestId("voxel-status").getAttribute("data-ms")),
-  };
-}
-
-// A 1,000,000-triangle binary STL (a UV sphere) opened by the file picker and voxelized at 64³:
-// the longest main-thread task meanwhile says whether the page froze.
-const bigStl = sphereStl(501, 1000);
-const bigFaces = bigStl.readUInt32LE(80);
-await page.evaluate(() => {
-  window.__longest = 0;
-  new PerformanceObserver((list) => {
-    for (const e of list.getEntries()) window.__longest = Math.max(window.__longest, e.duration);
-  }).observe({ type: "longtask" });
-});
-// Served and picked in the page (setInputFiles would itself freeze the page while it decodes 50 MB).
-await page.route("**/__sphere.stl", (route) => route.fulfill({ body: bigStl, contentType: "model/stl" }));
-const bigStart = Date.now();
-await page.evaluate(async () => {
-  const blob = await (await fetch("./__sphere.stl")).blob();
-  const picked = new DataTransfer();
-  picked.items.add(new File([blob], "sphere.stl", { type: "model/stl" }));
-  const input = document.querySelector('[data-testid="solid-file"]');
-  input.files = picked.files;
-  input.dispatchEvent(new Event("change", { bubbles: true }));
-});
-await page.waitForFunction((m) => window.__raytri.store.solid.value.mesh?.indices.length === 3 * m, bigFaces, {
-  timeout: 300_000,
-});
-const bigOpenMs = Date.now() - bigStart;
-await page.getByTestId("voxel-n").fill("64");
-const bigVoxStart = Date.now();
-await page.getByTestId("voxelize").click();
-await page.waitForFunction(
-  () => document.querySelector('[data-testid="voxel-status"]')?.textContent?.startsWith("64³ grid"),
-  undefined,
-  { timeout: 300_000 },
-);
-const bigVoxMs = Date.now() - bigVoxStart;
-const bigLongestMs = await page.evaluate(() => window.__longest);
+const solid = await benchSolid(page, server.url);
 
 await browser.close();
 await server.close();
@@ -326,14 +263,7 @@ const figures = {
   leak,
   batch_rays_per_s: Math.round(100_000 / (median(batchMs) / 1000)),
   js_rays_per_s: Math.round(median(js)),
-  bunny_crossings_ms: Number(median(crossingsMs).toFixed(2)),
-  voxelize_128_ms: Math.round(voxels[128].wall),
-  voxelize_128_python_ms: Math.round(voxels[128].python),
-  voxelize_256_ms: Math.round(voxels[256].wall),
-  voxelize_256_python_ms: Math.round(voxels[256].python),
-  stl_1m_open_ms: bigOpenMs,
-  stl_1m_voxelize_64_ms: bigVoxMs,
-  stl_1m_longest_task_ms: Math.round(bigLongestMs),
+  ...solid,
 };
 
 const drawing = quality.software
@@ -373,28 +303,7 @@ const rows = [
     `numpy intersect_many, 100,000 rays in the worker (${median(batchMs).toFixed(0)} ms)`,
   ],
   ["js_rays_per_s", figures.js_rays_per_s, "three.js Ray.intersectTriangle loop, same rays, main thread"],
-  [
-    "bunny_crossings_ms",
-    figures.bunny_crossings_ms,
-    "solid mode: crossings of the ray with the bunny (3,674 triangles), Python in the worker (median of 30 positions of P)",
-  ],
-  [
-    "voxelize_128_ms",
-    figures.voxelize_128_ms,
-    `the bunny at 128³: click → grid on screen (Python ${figures.voxelize_128_python_ms} ms of it)`,
-  ],
-  ["voxelize_256_ms", figures.voxelize_256_ms, `the same at 256³ (Python ${figures.voxelize_256_python_ms} ms)`],
-  [
-    "stl_1m_open_ms",
-    figures.stl_1m_open_ms,
-    `a ${bigFaces.toLocaleString("en-US")}-triangle binary STL: picker → mesh on screen`,
-  ],
-  ["stl_1m_voxelize_64_ms", figures.stl_1m_voxelize_64_ms, "that mesh voxelized at 64³: click → grid on screen"],
-  [
-    "stl_1m_longest_task_ms",
-    figures.stl_1m_longest_task_ms,
-    "the longest main-thread task meanwhile (the page's worst freeze)",
-  ],
+  ...solidRows(figures),
 ];
 console.log(`\nRay–Triangle Lab benchmark — ${machine}\n`);
 console.log("| figure | value | what |\n|---|---:|---|");

@@ -2,7 +2,8 @@
 // Screenshots of the built app at desktop (1280×800) and phone (390×844) sizes, for looking at
 // the page after a UI change. Serve dist/ first (npm run preview). Usage:
 //   node scripts/screenshots.mjs [baseURL] [hash ...]     → test-results/screenshots/*.png
-//   node scripts/screenshots.mjs --readme                  → also public/screenshot.png
+//   node scripts/screenshots.mjs --readme                  → README's: public/screenshot.png (desktop),
+//                                                            docs/presenter-1920x1080.png, docs/phone-390x844.png
 import { chromium } from "playwright-core";
 import { mkdirSync, copyFileSync } from "node:fs";
 import { args as chromiumArgs, executablePath } from "./chromium.mjs";
@@ -30,5 +31,20 @@ for (const [i, hash] of hashes.entries()) {
     await page.close();
   }
 }
+if (readme) {
+  copyFileSync(`${out}/0-desktop.png`, "public/screenshot.png");
+  // A lecture hall's projector: presenter mode at a walkthrough step with its equation.
+  const hall = await browser.newPage({ viewport: { width: 1920, height: 1080 } });
+  await hall.goto(`${base}#present=1&step=8`);
+  await hall.locator('[data-testid="verdict"][data-current="true"]').waitFor({ state: "attached", timeout: 60_000 });
+  await hall.waitForTimeout(500);
+  await hall.screenshot({ path: "docs/presenter-1920x1080.png" });
+  // A phone in portrait: the first screen a student sees.
+  const phone = await browser.newPage({ viewport: sizes.phone, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  await phone.goto(base);
+  await phone.locator('[data-testid="verdict"][data-current="true"]').waitFor({ state: "attached", timeout: 60_000 });
+  await phone.waitForTimeout(500);
+  await phone.screenshot({ path: "docs/phone-390x844.png" });
+  console.log("public/screenshot.png docs/presenter-1920x1080.png docs/phone-390x844.png");
+}
 await browser.close();
-if (readme) copyFileSync(`${out}/0-desktop.png`, "public/screenshot.png");
