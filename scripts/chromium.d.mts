@@ -1,4 +1,6 @@
+import type { BrowserSpec } from "./find-browser.mjs";
 type Env = Record<string, string | undefined>;
+export declare const CHROMIUM: BrowserSpec;
 export declare const SYSTEM_NAMES: string[];
 export declare const INSTALL_HINT: string;
 export declare function playwrightChromium(): string | undefined;
@@ -16,6 +18,7 @@ export declare function ensureBrowser(deps?: {
   run?: (command: string, args: string[], env?: Record<string, string>) => boolean;
   isRoot?: boolean;
   log?: (line: string) => void;
+  session?: { updated: boolean };
 }): Promise<{ ok: true; path: string; installed: string | null } | { ok: false; message: string }>;
 export declare const executablePath: string | undefined;
 export declare const args: string[];
