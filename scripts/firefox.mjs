@@ -34,8 +34,17 @@ export const FIREFOX = {
   download: {
     label: "puppeteer",
     what: "Firefox ESR with @puppeteer/browsers",
-    host: () => "https://archive.mozilla.org",
-    command: (env) => ["npx", "@puppeteer/browsers", "install", "firefox@esr", "--path", cacheDir(env)],
+    // Mozilla's archive unless the user points at a mirror of it ($FIREFOX_DOWNLOAD_HOST).
+    host: (env) => env.FIREFOX_DOWNLOAD_HOST || "https://archive.mozilla.org",
+    command: (env) => [
+      "npx",
+      "@puppeteer/browsers",
+      "install",
+      "firefox@esr",
+      "--path",
+      cacheDir(env),
+      ...(env.FIREFOX_DOWNLOAD_HOST ? ["--base-url", `${env.FIREFOX_DOWNLOAD_HOST}/pub/firefox/releases`] : []),
+    ],
   },
   // xvfb-run needs xauth; Debian's xvfb only recommends it.
   aptPackages: ["firefox-esr", "xvfb", "xauth"],
