@@ -203,13 +203,14 @@ def _solve(
         if not np.isfinite([alpha, u, v]).all():
             alpha, u, v = solution
     bounds = _bounds(rays, scene, (d, s, t, w))
+    inverse = _inverse(scene, r, rays.kr, d)
     return Intersection(
         status=status,
         alpha=scalar("alpha", alpha),
         u=scalar("u", u),
         v=scalar("v", v),
-        inverse=_inverse(scene, r, rays.kr, d),
-        cond=_finite(np.linalg.cond(matrix)),
+        inverse=inverse,
+        cond=_condition(matrix, inverse),
         point=vec3("point = P + αr", P + alpha * r),
         point_uv=vec3("point_uv = v1 + u e12 + v e13", v1 + u * e12 + v * e13),
         behind=behind,
@@ -255,6 +256,19 @@ def _inverse(scene, r: np.ndarray, kr: int, d: float) -> Matrix3 | None:
     if not np.isfinite(inverse).all():
         return None
     return matrix3("inverse", inverse)
+
+
+def _condition(matrix: np.ndarray, inverse: list | None) -> float | None:
+    """Return the 2-norm condition number of ``matrix``, None when it is infinite.
+
+    The SVD rounds a singular value below eps·σmax to zero (r of 1e-18 beside edges of 100),
+    which would call a solvable system's κ infinite: then ‖A‖₂‖A⁻¹‖₂ from the inverse.
+    """
+    cond = float(np.linalg.cond(matrix))
+    if not np.isfinite(cond) and inverse is not None:
+        with np.errstate(over="ignore", invalid="ignore"):
+            cond = float(np.linalg.norm(matrix, 2) * np.linalg.norm(np.array(inverse), 2))
+    return _finite(cond)
 
 
 def _finite(x: float) -> float | None:

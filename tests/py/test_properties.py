@@ -10,7 +10,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from exact import solve, verdict
@@ -56,6 +56,15 @@ def error_bounds(hit):
 
 @settings(max_examples=400)
 @given(scenes(real) | scenes(integer) | scenes(decimal))
+# A sliver whose SVD rounds its smallest singular value to 0: κ still comes out finite.
+@example(
+    tuple(
+        map(
+            np.array,
+            ([0.0, 0, 0], [0.0, 0, 1], [0.0, 0, 1], [0.0, 1, 0], [4.570566460237854e-18, 0, 0]),
+        )
+    )
+)
 def test_solution_matches_exact_cramer(scene):
     hit = solved(*scene)
     assume(hit.tolerance is not None and hit.inverse is not None)
