@@ -8,6 +8,7 @@ import { parseHash } from "../../web/src/state/hash";
 import { DEFAULT_SCENE, sameScene, type HandleName, type Scene } from "../../web/src/state/scene";
 import { DEFAULT_SETTINGS, type Settings } from "../../web/src/state/settings";
 import { STEP_MODES } from "../../web/src/state/steps";
+import { toHash } from "../../web/src/state/hash";
 import { answerWith } from "./fixtures";
 
 const app = (settings: Partial<Settings> = {}, scene: Scene = DEFAULT_SCENE) =>
@@ -124,6 +125,15 @@ describe("the walkthrough's step brings its mode", () => {
     a.actions.closeWalkthrough();
     expect(a.store.settings.value.step).toBeNull();
     expect(app({ step: 12 }).store.settings.value.mode).toBe("distance");
+  });
+
+  it("showEverything sets the setting the link keeps; the step stays", () => {
+    const a = app({ step: 0 });
+    a.actions.showEverything(true);
+    expect(a.store.settings.value).toMatchObject({ everything: true, step: 0 });
+    expect(toHash(a.store.scene.value, a.store.settings.value)).toMatch(/&everything=1(&|$)/);
+    a.actions.showEverything(false);
+    expect(a.store.settings.value.everything).toBe(false);
   });
 });
 

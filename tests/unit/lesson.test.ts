@@ -7,11 +7,16 @@ import { expectedGuess, explainingStep, pickScene } from "../../web/src/lesson/e
 import { CASES, caseHash } from "../../web/src/cases/cases";
 import { parseHash } from "../../web/src/state/hash";
 import { slerp } from "../../web/src/lesson/camera-tween";
+import { STEP_LIST, type StepId } from "../../web/src/state/steps";
+import { heldBack, revealCss } from "../../web/src/lesson/reveal";
+
+const byId = (id: StepId) => STEPS.find((s) => s.id === id)!;
 
 describe("walkthrough steps", () => {
   it("follow the lecture's order and end with the three distance steps", () => {
     expect(STEPS.map((s) => s.title)).toEqual([
       "Basics of a triangle",
+      "A more convenient view",
       "Edge vectors and the normal",
       "Barycentric coordinates (u, v)",
       "The ray p(α) = P + αr",
@@ -27,6 +32,12 @@ describe("walkthrough steps", () => {
     ]);
     expect(STEPS.slice(-3).every((s) => s.mode === "distance")).toBe(true);
     expect(STEPS.slice(0, -3).every((s) => s.mode === "ray")).toBe(true);
+    expect(STEPS.map((s) => s.id)).toEqual(STEP_LIST.map((s) => s.id));
+  });
+
+  it("turn the camera face-on on the lecture's “more convenient view”, and build p on the barycentric step", () => {
+    expect(STEPS.filter((s) => s.camera === "face-on").map((s) => s.id)).toEqual(["face-on"]);
+    expect(STEPS.filter((s) => s.build === "p-uv").map((s) => s.id)).toEqual(["barycentric"]);
   });
 
   it("have TeX even before Python answers", () => {
@@ -35,18 +46,19 @@ describe("walkthrough steps", () => {
 
   it("write n = e12 × e13 (not unit) and n̂ = n/|n| only in the distance steps", () => {
     const hat = "\\hat{n}";
-    expect(STEPS[1]!.tex(null)).not.toContain(hat);
-    expect(STEPS[1]!.tex(null)).toContain("\\vec{n}");
-    expect(STEPS[1]!.text).toMatch(/lecture writes n̂ = e12 × e13.*unit normal n̂ = n\/\|n\|.*α is not the distance/);
+    const edges = byId("edges");
+    expect(edges.tex(null)).not.toContain(hat);
+    expect(edges.tex(null)).toContain("\\vec{n}");
+    expect(edges.text).toMatch(/lecture writes n̂ = e12 × e13.*unit normal n̂ = n\/\|n\|.*α is not the distance/);
     for (const s of STEPS.slice(0, -3)) expect(s.tex(null)).not.toContain(hat);
-    expect(STEPS[10]!.tex(null)).toContain(hat);
-    expect(STEPS[10]!.tex(null)).toContain("\\frac");
-    expect(STEPS[11]!.tex(null)).toContain(`-${"{\\htmlClass{c-n}{\\hat{n}}}"}`);
+    expect(byId("distance-1").tex(null)).toContain(hat);
+    expect(byId("distance-1").tex(null)).toContain("\\frac");
+    expect(byId("distance-2").tex(null)).toContain(`-${"{\\htmlClass{c-n}{\\hat{n}}}"}`);
   });
 
   it("say when the inverse exists and what κ means", () => {
-    expect(STEPS[7]!.text).toContain("the ray is not parallel and the triangle is not degenerate");
-    expect(STEPS[7]!.text).toMatch(/κ, the condition number/);
+    expect(byId("inverse").text).toContain("the ray is not parallel and the triangle is not degenerate");
+    expect(byId("inverse").text).toMatch(/κ, the condition number/);
   });
 
   it("clamp step numbers into the walkthrough", () => {
@@ -63,6 +75,28 @@ describe("walkthrough steps", () => {
     // −1e−17 is 0 within a rounding bound of 1e−16.
     expect(texInsideTest(-1e-17, 0.5, [0, 1e-16, 1e-16]).match(/checkmark/g)).toHaveLength(3);
     expect(texInsideTest(-1e-17, 0.5, [0, 0, 0]).match(/checkmark/g)).toHaveLength(2);
+  });
+});
+
+describe("the walkthrough's panels appear as the lecture introduces them", () => {
+  const at = (id: StepId, extra: { everything?: boolean; embed?: boolean } = {}) =>
+    heldBack({ step: STEP_LIST.findIndex((s) => s.id === id), everything: false, embed: false, ...extra });
+
+  it("hold back the verdict and the numbers until their step", () => {
+    expect(at("triangle")).toEqual(["uv-inset", "equation", "inverse", "solution", "verdict", "distance"]);
+    expect(at("barycentric")).toEqual(["equation", "inverse", "solution", "verdict", "distance"]);
+    expect(at("matrix")).toEqual(["inverse", "solution", "verdict", "distance"]);
+    expect(at("inverse")).toEqual(["verdict", "distance"]);
+    expect(at("inside")).toEqual(["distance"]);
+    expect(at("distance-3")).toEqual([]);
+  });
+
+  it("show everything outside the walkthrough, in an embed, or when asked", () => {
+    expect(heldBack({ step: null, everything: false, embed: false })).toEqual([]);
+    expect(at("triangle", { everything: true })).toEqual([]);
+    expect(at("triangle", { embed: true })).toEqual([]);
+    expect(revealCss([])).toBe("");
+    expect(revealCss(["verdict"])).toBe('[data-panel="verdict"]{display:none!important}');
   });
 });
 

@@ -20,14 +20,15 @@ describe("settings in the hash", () => {
 
   it("reads every setting", () => {
     const { settings, problems } = parse(
-      "#mode=distance&step=4&present=1&embed=true&lock=v1,v2,v3&origin=https://lms.example.edu/course/1" +
+      "#mode=distance&step=4&present=1&everything=1&embed=true&lock=v1,v2,v3&origin=https://lms.example.edu/course/1" +
         "&panels=verdict,solution&preset=vertex-hit&rays=5000&cone=30&theme=dark",
     );
     expect(problems).toEqual([]);
     expect(settings).toEqual({
       mode: "distance",
-      step: 3, // step=4 in the link is "Step 4 of 13", index 3
+      step: 3, // step=4 in the link is "Step 4 of 14", index 3
       present: true,
+      everything: true,
       embed: true,
       lock: ["v1", "v2", "v3"],
       origin: "https://lms.example.edu",

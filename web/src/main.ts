@@ -11,6 +11,7 @@ import { mountNotices } from "./panels/notices";
 import { mergeQueryIntoHash } from "./embed/params";
 import { connectBridge } from "./embed/bridge";
 import { mountPanelChoice } from "./embed/panels";
+import { mountReveal } from "./lesson/reveal";
 import { mountTheme } from "./theme";
 import { registerPresenterKeys } from "./present/presenter";
 import { registerUndoKeys } from "./inputs/undo-keys";
@@ -34,6 +35,7 @@ let solver: SolverClient | null = null;
 const hooks: Hooks | null = hooksWanted() ? installHooks(app, () => solver) : null;
 const theme = mountTheme(store);
 mountPanelChoice(store);
+mountReveal(store);
 
 // Python first: the worker starts before three.js and KaTeX (separate chunks) are even
 // downloaded, so the runtime loads while the rest of the page is parsed.

@@ -53,9 +53,27 @@ export function tweenCamera(view: ViewHandle, position: Vec3, target: Vec3): Pro
   });
 }
 
+/** The face-on camera: the button in the view's corner, and the walkthrough's step that turns it. */
+export interface FaceOn {
+  /** Turns to look straight on; false when it cannot (no normal yet, the flat drawing) or already does. */
+  look(): Promise<boolean>;
+  /** Turns back to the view before look(), if the camera is face-on. */
+  back(): Promise<void>;
+  /** "free", "moving" or "face-on" (the button's data-state). */
+  state(): string;
+  dispose(): void;
+}
+
+const NONE: FaceOn = {
+  look: () => Promise.resolve(false),
+  back: () => Promise.resolve(),
+  state: () => "free",
+  dispose: () => {},
+};
+
 /** The "Face on" button in a corner of the 3D view. */
-export function mountFaceOn(container: HTMLElement, store: Store, view: ViewHandle): () => void {
-  if (view.kind === "flat") return () => {}; // the flat drawing is face-on already
+export function mountFaceOn(container: HTMLElement, store: Store, view: ViewHandle): FaceOn {
+  if (view.kind === "flat") return NONE; // the flat drawing is face-on already
   const button = document.createElement("button");
   button.type = "button";
   button.className = "rt-face-on";
@@ -65,22 +83,30 @@ export function mountFaceOn(container: HTMLElement, store: Store, view: ViewHand
   button.title = "Turn the camera to look along −n at the triangle (and back)";
   container.append(button);
   let saved: { position: Vec3; target: Vec3 } | null = null;
+  // One turn at a time: a step's turn waits for the one under way.
+  let queue: Promise<unknown> = Promise.resolve();
+  const queued = <T>(run: () => Promise<T>): Promise<T> => {
+    const next = queue.then(run);
+    queue = next.catch(() => {});
+    return next;
+  };
 
-  button.addEventListener("click", async () => {
-    if (button.dataset.state === "moving") return;
-    if (saved) {
-      const back = saved;
-      saved = null;
-      button.dataset.state = "moving";
-      await tweenCamera(view, back.position, back.target);
-      button.dataset.state = "free";
-      button.textContent = "Look straight on";
-      return;
-    }
-    const result = store.result.value;
+  async function back(): Promise<void> {
+    if (!saved) return;
+    const to = saved;
+    saved = null;
+    button.dataset.state = "moving";
+    await tweenCamera(view, to.position, to.target);
+    button.dataset.state = "free";
+    button.textContent = "Look straight on";
+  }
+
+  async function look(): Promise<boolean> {
+    if (saved) return false;
+    const result = store.result.peek();
     const n = result?.ok ? result.intersect.normal : null;
-    if (!n || !(len(n) > 0)) return; // a degenerate triangle has no face to look at
-    const s = store.scene.value;
+    if (!n || !(len(n) > 0)) return false; // a degenerate triangle has no face to look at
+    const s = store.scene.peek();
     const centroid = scale(add(add(s.v1, s.v2), s.v3), 1 / 3);
     const now = view.cameraState();
     const distance = len(sub(now.position, now.target));
@@ -89,6 +115,17 @@ export function mountFaceOn(container: HTMLElement, store: Store, view: ViewHand
     await tweenCamera(view, add(centroid, scale(n, distance / len(n))), centroid);
     button.dataset.state = "face-on";
     button.textContent = "Back to 3D view";
+    return true;
+  }
+
+  button.addEventListener("click", () => {
+    if (button.dataset.state === "moving") return;
+    void queued<unknown>(() => (saved ? back() : look()));
   });
-  return () => button.remove();
+  return {
+    look: () => queued(look),
+    back: () => queued(back),
+    state: () => button.dataset.state ?? "free",
+    dispose: () => button.remove(),
+  };
 }

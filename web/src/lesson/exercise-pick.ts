@@ -5,6 +5,7 @@ import { CASES } from "../cases/cases";
 import type { Scene, Vec3 } from "../state/scene";
 import type { Intersection } from "../state/result";
 import type { Settings } from "../state/settings";
+import { stepIndex } from "../state/steps";
 
 export { expectedGuess, type Guess } from "../state/exercise";
 
@@ -45,8 +46,8 @@ export function pickScene(random: () => number = Math.random): Scene {
 
 /** The walkthrough step that explains Python's verdict (indices into STEPS). */
 export function explainingStep(x: Pick<Intersection, "status" | "behind">): number {
-  if (x.status === "degenerate") return 1; // n = e12 × e13 = 0
-  if (x.status === "parallel") return 7; // no inverse: det = 0
-  if (x.behind) return 3; // α < 0 is behind P on p(α) = P + αr
-  return 9; // the inside test
+  if (x.status === "degenerate") return stepIndex("edges"); // n = e12 × e13 = 0
+  if (x.status === "parallel") return stepIndex("inverse"); // no inverse: det = 0
+  if (x.behind) return stepIndex("ray"); // α < 0 is behind P on p(α) = P + αr
+  return stepIndex("inside");
 }

@@ -44,15 +44,16 @@ export function mountLesson(
 ): Lesson {
   const python = mountPythonTab(els.python, store, solver);
   const exercise = mountExercise(els.exercise, store, actions, view);
+  const faceOn = mountFaceOn(els.stage, store, view);
   const disposers = [
-    mountWalkthrough(els.walkthrough, store, actions, view),
+    () => faceOn.dispose(),
+    mountWalkthrough(els.walkthrough, store, actions, view, faceOn),
     mountGallery(els.gallery, store, actions),
     () => python.dispose(),
     () => exercise.dispose(),
     mountUvInset(els.uvInset, store, actions),
     mountDistancePanel(els.distance, store),
     mountModeSwitch(els.modeSwitch, store, actions),
-    mountFaceOn(els.stage, store, view),
   ];
   disposers.push(
     mountTabs(els.tabs, store, actions, {

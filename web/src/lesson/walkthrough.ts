@@ -11,6 +11,7 @@ import { lessonKeysEnabled } from "../state/settings";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { findCase } from "../cases/cases";
+import type { FaceOn } from "./camera-tween";
 import { STEPS, clampStep } from "./steps";
 
 /** The colour of a symbol in the text: the same as in the equation and the 3D view. */
@@ -27,7 +28,13 @@ function colouredText(text: string): (Node | string)[] {
   });
 }
 
-export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actions, view: ViewHandle): () => void {
+export function mountWalkthrough(
+  root: HTMLElement,
+  store: Store,
+  actions: Actions,
+  view: ViewHandle,
+  faceOn?: FaceOn,
+): () => void {
   const counter = h("span", { class: "wt-counter", "data-testid": "step-counter" });
   const title = h("h3", { class: "wt-title", "data-testid": "step-title" });
   const text = h("p", { class: "wt-text" });
@@ -62,6 +69,14 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     dots.append(h("li", {}, b));
     return b;
   });
+  const everything = h("input", { type: "checkbox", "data-testid": "step-show-all" }) as HTMLInputElement;
+  everything.addEventListener("change", () => actions.showEverything(everything.checked));
+  const everythingLabel = h(
+    "label",
+    { class: "wt-everything", title: "Show every panel now, not each from the step that introduces it" },
+    everything,
+    " Show every panel",
+  );
   root.replaceChildren(
     h("div", { class: "wt-head" }, counter, title),
     text,
@@ -69,6 +84,7 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     swap,
     distanceCases,
     h("div", { class: "wt-nav" }, prev, dots, next),
+    everythingLabel,
   );
   root.dataset.testid = "walkthrough";
 
@@ -88,11 +104,34 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     addShortcut({ keys: ["ArrowLeft", "PageUp"], description: "Previous walkthrough step", run: step(-1) }),
   ];
 
+  // The face-on step turns the camera once Python's normal is in, and turns it back when left
+  // (unless the student already did, with the view's button).
+  let turnedByStep = false;
+  const stopCamera = effect(() => {
+    const n = store.settings.value.step;
+    const onStep = n !== null && STEPS[clampStep(n)]!.camera === "face-on";
+    const result = store.result.value;
+    if (!faceOn) return;
+    if (onStep && !turnedByStep && result?.ok) {
+      turnedByStep = true;
+      void faceOn.look();
+    } else if (!onStep && turnedByStep) {
+      turnedByStep = false;
+      if (faceOn.state() !== "free") void faceOn.back();
+    }
+  });
+
+  const stopEverything = effect(() => {
+    everything.checked = store.settings.value.everything;
+  });
+
   let lastStep = -1;
   const stop = effect(() => {
     const n = store.settings.value.step;
     if (n === null) {
       view.setFocus([]);
+      view.showConstruction?.(false);
+      lastStep = -1;
       return;
     }
     const i = clampStep(n);
@@ -111,10 +150,14 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     next.disabled = i === STEPS.length - 1;
     dotButtons.forEach((b, j) => b.setAttribute("aria-current", String(j === i)));
     view.setFocus(s.focus);
+    view.showConstruction?.(s.build === "p-uv");
   });
 
   return () => {
     stop();
+    stopCamera();
+    stopEverything();
+    view.showConstruction?.(false);
     for (const remove of removeKeys) remove();
     view.setFocus([]);
     root.replaceChildren();

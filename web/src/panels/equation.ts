@@ -45,14 +45,16 @@ export function mountEquation(root: HTMLElement, store: Store): EquationPanel {
     "κ: how much the rounding of the inputs can grow in α, u, v (near 1: safe; huge: the ray is nearly parallel).",
   );
   const inverseHook = step("The inverse", inverse.el, det.el, kappa);
-  Object.assign(inverseHook.dataset, { testid: "inverse", value: "" });
+  Object.assign(inverseHook.dataset, { testid: "inverse", value: "", part: "inverse" });
+  const solutionStep = step("The solution", solutionSymbolic.el, solution.el);
+  solutionStep.dataset.part = "inverse"; // the walkthrough shows both from its inverse step (lesson/reveal.ts)
   const numbers = h(
     "div",
     { class: "eq-numbers" },
     step("Edges and normal", edges.el),
     matrixHook,
     inverseHook,
-    step("The solution", solutionSymbolic.el, solution.el),
+    solutionStep,
   );
   root.replaceChildren(
     h("h2", {}, "The system", h("span", { class: "updating", "aria-hidden": "true" }, "updating…")),

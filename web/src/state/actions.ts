@@ -83,6 +83,8 @@ export interface Actions {
   /** Opens the walkthrough at step n (clamped) with that step's mode. */
   goToStep(n: number): void;
   closeWalkthrough(): void;
+  /** The walkthrough shows every panel (true) or each panel from the step that introduces it. */
+  showEverything(on: boolean): void;
   setRays(n: unknown): Outcome;
   /** The fan's cone half-angle in whole degrees (1 … 85), or null to fit it to the triangle. */
   setCone(degrees: unknown): Outcome;
@@ -378,6 +380,7 @@ export function createApp(initial: Pick<ParsedHash, "scene" | "settings" | "prob
     },
     goToStep: (n) => writeSettings(withStep(settings.peek(), n)),
     closeWalkthrough: () => writeSettings(withStep(settings.peek(), null)),
+    showEverything: (on) => writeSettings({ ...settings.peek(), everything: on === true }),
     setRays(n) {
       if (typeof n !== "number" || !Number.isInteger(n) || n < 1 || n > MAX_RAYS)
         return refuse(`Rays N must be a whole number from 1 to ${MAX_RAYS.toLocaleString("en-US")}.`);

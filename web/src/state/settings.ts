@@ -55,6 +55,8 @@ export interface Settings {
   step: number | null;
   /** Presenter mode for a projector. */
   present: boolean;
+  /** The walkthrough shows every panel at once, not each as its step introduces it. */
+  everything: boolean;
   /** Embedded in a course page: only the scene and the results. */
   embed: boolean;
   /** Handles the user may not move (an embedding page's choice). */
@@ -87,6 +89,7 @@ export const DEFAULT_SETTINGS: Settings = {
   mode: "ray",
   step: null,
   present: false,
+  everything: false,
   embed: false,
   lock: [],
   origin: null,
@@ -138,6 +141,7 @@ const PARSERS: { [K in keyof Settings]: Parser<K> } = {
     return "value" in parsed ? ok(parsed.value - 1) : parsed;
   },
   present: flag,
+  everything: flag,
   embed: flag,
   lock: (raw) => {
     const bad = list(raw).find((n) => !(HANDLE_NAMES as readonly string[]).includes(n));

@@ -26,6 +26,7 @@ import type { ReadonlySignal } from "@preact/signals-core";
 import { FanView } from "./fan";
 import { mountFanLegend } from "./fan-legend";
 import { SolidView } from "./solid";
+import { ConstructionView, type BuiltArrow } from "./construction";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -49,6 +50,10 @@ export interface ViewHandle {
   distanceRegion(): string | null;
   /** Solid mode: how many voxels are drawn (one InstancedMesh). */
   voxelCount(): number;
+  /** Walkthrough: build p = v1 + u e12 + v e13 as arrows (the barycentric step). */
+  showConstruction?(shown: boolean): void;
+  /** The construction's arrows as drawn now (empty while hidden); a test hook. */
+  construction?(): BuiltArrow[];
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
   drawnColor(name: string): string | null;
   dispose(): void;
@@ -85,6 +90,8 @@ export function mountView(
   stage.scene.add(distance.group, regions.group);
   const solid = new SolidView();
   stage.scene.add(solid.group);
+  const construction = new ConstructionView();
+  stage.scene.add(construction.group);
   const answerShown = signal(true);
 
   const removeLayout = stage.onLayout((s) => {
@@ -94,6 +101,7 @@ export function mountView(
     crossing.layout(s);
     handles.layout(s);
     solid.layout(s);
+    construction.layout(s);
   });
 
   const theme = options.look;
@@ -122,6 +130,10 @@ export function mountView(
       handles.setShown("r", !distanceMode);
       const solidMode = store.settings.value.mode === "solid";
       if (distanceMode || solidMode || !answerShown.value) crossing.group.visible = false;
+      stage.requestRender();
+    }),
+    effect(() => {
+      construction.update(store.result.value);
       stage.requestRender();
     }),
     effect(() => {
@@ -296,6 +308,11 @@ export function mountView(
       stage.root.dataset.focus = names.join(" ");
     },
     voxelCount: () => solid.voxelCount,
+    showConstruction(shown) {
+      construction.setShown(shown);
+      stage.requestRender();
+    },
+    construction: () => construction.drawn(),
     distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;
