@@ -114,7 +114,8 @@ export const STEPS: readonly Step[] = [
       const formula = texPointUVFormula();
       const i = a?.intersect;
       if (!i || i.u === null || i.v === null) return formula;
-      return `${formula} = ${texTuple(a.scene.v1)} + ${texNumber(i.u)}\\, ${paint("e12", texTuple(i.e12))} + ${texNumber(i.v)}\\, ${paint("e13", texTuple(i.e13))}`;
+      // Two lines: the numbers under the formula, so the equation fits the panel's width.
+      return `\\begin{aligned} ${formula.replace("=", "&=")} \\\\ &= ${texTuple(a.scene.v1)} + ${texNumber(i.u)}\\, ${paint("e12", texTuple(i.e12))} + ${texNumber(i.v)}\\, ${paint("e13", texTuple(i.e13))} \\end{aligned}`;
     },
   },
   {

@@ -89,8 +89,16 @@ export function mountWalkthrough(
   root.dataset.testid = "walkthrough";
 
   const current = () => store.settings.value.step ?? 0;
-  prev.addEventListener("click", () => actions.goToStep(current() - 1));
-  next.addEventListener("click", () => actions.goToStep(current() + 1));
+  // Upright on a phone the view sticks at the top (lesson.css): a new step's title may be under
+  // it, so the panel is brought back to just below the view.
+  const stepBy = (delta: number) => {
+    actions.goToStep(current() + delta);
+    const stage = document.querySelector(".stage");
+    const below = stage && getComputedStyle(stage).position === "sticky" ? stage.getBoundingClientRect().bottom : 0;
+    if (root.getBoundingClientRect().top < below - 1) root.scrollIntoView({ block: "start" });
+  };
+  prev.addEventListener("click", () => stepBy(-1));
+  next.addEventListener("click", () => stepBy(1));
   swap.addEventListener("click", () => actions.swapV2V3());
 
   // Global keys (also when the panel has no focus): a presenter's clicker sends PageDown/PageUp.
@@ -128,6 +136,7 @@ export function mountWalkthrough(
   let lastStep = -1;
   const stop = effect(() => {
     const n = store.settings.value.step;
+    document.documentElement.toggleAttribute("data-walkthrough", n !== null);
     if (n === null) {
       view.setFocus([]);
       view.showConstruction?.(false);
