@@ -44,8 +44,8 @@ test("the mode switch turns distance mode on and off, and the hash follows", asy
 test("the last distance step loads its edge and vertex examples and shades the region that decides", async ({
   page,
 }) => {
-  await openApp(page, "#step=13");
-  await expect(page.getByTestId("step-counter")).toHaveText("Step 13 of 13");
+  await openApp(page, "#step=14");
+  await expect(page.getByTestId("step-counter")).toHaveText("Step 14 of 14");
   await expect(page.getByTestId("walkthrough")).toContainText("clamp the projection to the edge");
   const region = () =>
     page.evaluate(() =>
@@ -59,12 +59,12 @@ test("the last distance step loads its edge and vertex examples and shades the r
     await page.getByTestId(button).click();
     await settledScene(page);
     // The walkthrough stays on its step; Python's region is the one the plane shows stronger.
-    await expect(page.getByTestId("step-counter")).toHaveText("Step 13 of 13");
+    await expect(page.getByTestId("step-counter")).toHaveText("Step 14 of 14");
     await expect(page.getByTestId("region")).toHaveAttribute("data-value", name);
     await expect.poll(region).toBe(name);
   }
   // Outside distance mode there is no map of regions.
-  await page.getByTestId("step-prev").click(); // step 12 is distance mode too
+  await page.getByTestId("step-prev").click(); // step 13 is distance mode too
   await page.getByTestId("mode-ray").click();
   await expect.poll(region).toBeNull();
 });

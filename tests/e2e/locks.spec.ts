@@ -70,7 +70,7 @@ test("the (u, v) dot does not move a locked P", async ({ page }) => {
 });
 
 test("the walkthrough's swap button does not swap locked vertices", async ({ page }) => {
-  await openApp(page, `${ALL}&step=2`);
+  await openApp(page, `${ALL}&step=3`);
   await page.getByTestId("swap-vertices").click();
   await expectRefused(page, /fixed by this page: swapping v2 and v3 was not applied/);
 });

@@ -107,7 +107,8 @@ test("a locked handle cannot be dragged in the flat drawing; the page says why",
 test("the walkthrough steps, a case opens, the exercise answers", async ({ page }) => {
   await openApp(page);
   await page.getByTestId("tab-walkthrough").click();
-  await expect(page.getByTestId("step-counter")).toHaveText("Step 1 of 13");
+  await expect(page.getByTestId("step-counter")).toHaveText("Step 1 of 14");
+  await page.keyboard.press("ArrowRight");
   await page.keyboard.press("ArrowRight");
   await page.keyboard.press("ArrowRight");
   await expect(page.getByTestId("step-title")).toHaveText("Barycentric coordinates (u, v)");

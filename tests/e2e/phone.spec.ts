@@ -161,7 +161,7 @@ test("every button of the top bar, the menu, the lesson tabs and the walkthrough
       small.push(`${(await b.getAttribute("data-testid")) ?? (await b.textContent())}: ${box.width}×${box.height}`);
   }
   expect(small).toEqual([]);
-  // 4 modes, the menu and its 10 buttons, 4 tabs, Previous, Next and 13 step dots
+  // 4 modes, the menu and its 10 buttons, 4 tabs, Previous, Next and 14 step dots
   expect(measured).toBeGreaterThanOrEqual(30);
 });
 

@@ -135,7 +135,7 @@ for (const [width, height] of [
     page,
   }) => {
     await page.setViewportSize({ width, height });
-    await openApp(page, "#present=1&step=10");
+    await openApp(page, "#present=1&step=11");
     await settledScene(page);
     await page.waitForTimeout(400); // the stale-answer fade
     // axe computes each text's contrast from the page's own colours: 7:1 in the contrast theme.

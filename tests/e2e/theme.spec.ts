@@ -57,7 +57,7 @@ test("with no choice the page follows prefers-color-scheme", async ({ page }) =>
 });
 
 test("the walkthrough's coloured symbols follow the theme too (P stays readable in dark)", async ({ page }) => {
-  await openApp(page, "#theme=dark&step=10");
+  await openApp(page, "#theme=dark&step=11");
   const symbolColour = (name: string) =>
     page
       .locator("#walkthrough-panel .wt-symbol")
@@ -101,9 +101,9 @@ const expected = (theme: ThemeName) => {
 };
 
 for (const [theme, hash] of [
-  ["dark", "#theme=dark&step=10"],
-  ["light", "#theme=light&step=10"],
-  ["contrast", "#present=1&step=10"],
+  ["dark", "#theme=dark&step=11"],
+  ["light", "#theme=light&step=11"],
+  ["contrast", "#present=1&step=11"],
 ] as const) {
   test(`in the ${theme} theme the (u, v) inset, the ✓ marks, the grid and the guide lines take its palette`, async ({
     page,
@@ -120,7 +120,7 @@ test("switching the theme recolours the view's grid and guide lines and the inse
   page,
 }) => {
   await page.emulateMedia({ colorScheme: "light" });
-  await openApp(page, "#step=10");
+  await openApp(page, "#step=11");
   await settledScene(page);
   await expect.poll(() => shown(page)).toEqual(expected("light"));
   await page.getByTestId("theme-toggle").click(); // auto → light

@@ -206,8 +206,14 @@ test.describe("panels appear as the lecture introduces them", () => {
         ([k, i]) => (window as unknown as Record<string, Hooks>)[k!]!.actions.goToStep(Number(i)),
         [hooks, String(n - 1)],
       );
+    await expect(page.getByTestId("step-new")).toBeHidden();
     await go(8); // Matrix form: the system, not yet its inverse
     await expect(system).toBeVisible();
+    // The step says what it brought, and its button brings it into sight.
+    const news = page.getByTestId("step-new");
+    await expect(news).toHaveText("New on this step: The system ↓");
+    await news.getByRole("button", { name: "The system ↓" }).click();
+    await expect(system).toBeInViewport();
     await expect(inverse).toBeHidden();
     await expect(solution).toBeHidden();
     await go(9); // Solving with the inverse

@@ -10,14 +10,23 @@ import { clampStep, stepIndex, type StepId } from "../state/steps";
 import type { Store } from "../state/store";
 
 /** What each step brings in: a part of the page and the step that introduces it. */
-export const INTRODUCED: readonly { part: string; selector: string; at: StepId }[] = [
-  { part: "uv-inset", selector: '[data-panel="uv-inset"]', at: "barycentric" },
-  { part: "equation", selector: '[data-panel="equation"]', at: "matrix" },
-  { part: "inverse", selector: '[data-panel="equation"] [data-part="inverse"]', at: "inverse" },
-  { part: "solution", selector: '[data-panel="solution"]', at: "inverse" },
-  { part: "verdict", selector: '[data-panel="verdict"]', at: "inside" },
-  { part: "distance", selector: '[data-panel="distance"]', at: "distance-1" },
+export const INTRODUCED: readonly { part: string; label: string; selector: string; at: StepId }[] = [
+  { part: "uv-inset", label: "The (u, v) plane", selector: '[data-panel="uv-inset"]', at: "barycentric" },
+  { part: "equation", label: "The system", selector: '[data-panel="equation"]', at: "matrix" },
+  {
+    part: "inverse",
+    label: "The inverse",
+    selector: '[data-panel="equation"] [data-part="inverse"]',
+    at: "inverse",
+  },
+  { part: "solution", label: "Solution", selector: '[data-panel="solution"]', at: "inverse" },
+  { part: "verdict", label: "Verdict", selector: '[data-panel="verdict"]', at: "inside" },
+  { part: "distance", label: "Distance", selector: '[data-panel="distance"]', at: "distance-1" },
 ];
+
+/** The parts a step brings in (shown to the student as "New on this step"). */
+export const introducedAt = (step: number): typeof INTRODUCED =>
+  INTRODUCED.filter((p) => stepIndex(p.at) === clampStep(step));
 
 /** The parts not introduced yet at the settings' step (none outside the walkthrough). */
 export function heldBack(settings: Pick<Settings, "step" | "everything" | "embed">): string[] {

@@ -12,6 +12,7 @@ import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { findCase } from "../cases/cases";
 import type { FaceOn } from "./camera-tween";
+import { introducedAt } from "./reveal";
 import { STEPS, clampStep } from "./steps";
 
 /** The colour of a symbol in the text: the same as in the equation and the 3D view. */
@@ -62,6 +63,22 @@ export function mountWalkthrough(
     example("distance-edge", "Closest on an edge"),
     example("distance-vertex", "Closest at a vertex"),
   );
+  // What this step brings onto the page (the panels appear as the lecture introduces them):
+  // one button each, which brings it into sight.
+  const news = h("p", { class: "wt-new", "data-testid": "step-new", hidden: true });
+  const showNews = (i: number) => {
+    const parts = introducedAt(i);
+    const settings = store.settings.peek();
+    news.hidden = parts.length === 0 || settings.everything || settings.embed;
+    news.replaceChildren(
+      "New on this step: ",
+      ...parts.flatMap((p, k) => {
+        const b = h("button", { type: "button", class: "wt-new-part", "data-part": p.part }, `${p.label} ↓`);
+        b.addEventListener("click", () => document.querySelector(p.selector)?.scrollIntoView({ block: "nearest" }));
+        return k === 0 ? [b] : [" ", b];
+      }),
+    );
+  };
   const dots = h("ol", { class: "wt-dots", "aria-label": "Steps" });
   const dotButtons = STEPS.map((s, i) => {
     const b = h("button", { type: "button", title: s.title, "aria-label": `Step ${i + 1}: ${s.title}` });
@@ -81,6 +98,7 @@ export function mountWalkthrough(
     h("div", { class: "wt-head" }, counter, title),
     text,
     tex.el,
+    news,
     swap,
     distanceCases,
     h("div", { class: "wt-nav" }, prev, dots, next),
@@ -131,6 +149,8 @@ export function mountWalkthrough(
 
   const stopEverything = effect(() => {
     everything.checked = store.settings.value.everything;
+    const n = store.settings.value.step;
+    if (n !== null) showNews(clampStep(n));
   });
 
   let lastStep = -1;
