@@ -11,6 +11,8 @@ import { lessonKeysEnabled } from "../state/settings";
 import type { Store } from "../state/store";
 import type { ViewHandle } from "../view";
 import { findCase } from "../cases/cases";
+import type { FaceOn } from "./camera-tween";
+import { introducedAt } from "./reveal";
 import { STEPS, clampStep } from "./steps";
 
 /** The colour of a symbol in the text: the same as in the equation and the 3D view. */
@@ -27,7 +29,13 @@ function colouredText(text: string): (Node | string)[] {
   });
 }
 
-export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actions, view: ViewHandle): () => void {
+export function mountWalkthrough(
+  root: HTMLElement,
+  store: Store,
+  actions: Actions,
+  view: ViewHandle,
+  faceOn?: FaceOn,
+): () => void {
   const counter = h("span", { class: "wt-counter", "data-testid": "step-counter" });
   const title = h("h3", { class: "wt-title", "data-testid": "step-title" });
   const text = h("p", { class: "wt-text" });
@@ -55,6 +63,22 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     example("distance-edge", "Closest on an edge"),
     example("distance-vertex", "Closest at a vertex"),
   );
+  // What this step brings onto the page (the panels appear as the lecture introduces them):
+  // one button each, which brings it into sight.
+  const news = h("p", { class: "wt-new", "data-testid": "step-new", hidden: true });
+  const showNews = (i: number) => {
+    const parts = introducedAt(i);
+    const settings = store.settings.peek();
+    news.hidden = parts.length === 0 || settings.everything || settings.embed;
+    news.replaceChildren(
+      "New on this step: ",
+      ...parts.flatMap((p, k) => {
+        const b = h("button", { type: "button", class: "wt-new-part", "data-part": p.part }, `${p.label} ↓`);
+        b.addEventListener("click", () => document.querySelector(p.selector)?.scrollIntoView({ block: "nearest" }));
+        return k === 0 ? [b] : [" ", b];
+      }),
+    );
+  };
   const dots = h("ol", { class: "wt-dots", "aria-label": "Steps" });
   const dotButtons = STEPS.map((s, i) => {
     const b = h("button", { type: "button", title: s.title, "aria-label": `Step ${i + 1}: ${s.title}` });
@@ -62,19 +86,37 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     dots.append(h("li", {}, b));
     return b;
   });
+  const everything = h("input", { type: "checkbox", "data-testid": "step-show-all" }) as HTMLInputElement;
+  everything.addEventListener("change", () => actions.showEverything(everything.checked));
+  const everythingLabel = h(
+    "label",
+    { class: "wt-everything", title: "Show every panel now, not each from the step that introduces it" },
+    everything,
+    " Show every panel",
+  );
   root.replaceChildren(
     h("div", { class: "wt-head" }, counter, title),
     text,
     tex.el,
+    news,
     swap,
     distanceCases,
     h("div", { class: "wt-nav" }, prev, dots, next),
+    everythingLabel,
   );
   root.dataset.testid = "walkthrough";
 
   const current = () => store.settings.value.step ?? 0;
-  prev.addEventListener("click", () => actions.goToStep(current() - 1));
-  next.addEventListener("click", () => actions.goToStep(current() + 1));
+  // Upright on a phone the view sticks at the top (lesson.css): a new step's title may be under
+  // it, so the panel is brought back to just below the view.
+  const stepBy = (delta: number) => {
+    actions.goToStep(current() + delta);
+    const stage = document.querySelector(".stage");
+    const below = stage && getComputedStyle(stage).position === "sticky" ? stage.getBoundingClientRect().bottom : 0;
+    if (root.getBoundingClientRect().top < below - 1) root.scrollIntoView({ block: "start" });
+  };
+  prev.addEventListener("click", () => stepBy(-1));
+  next.addEventListener("click", () => stepBy(1));
   swap.addEventListener("click", () => actions.swapV2V3());
 
   // Global keys (also when the panel has no focus): a presenter's clicker sends PageDown/PageUp.
@@ -88,11 +130,37 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     addShortcut({ keys: ["ArrowLeft", "PageUp"], description: "Previous walkthrough step", run: step(-1) }),
   ];
 
+  // The face-on step turns the camera once Python's normal is in, and turns it back when left
+  // (unless the student already did, with the view's button).
+  let turnedByStep = false;
+  const stopCamera = effect(() => {
+    const n = store.settings.value.step;
+    const onStep = n !== null && STEPS[clampStep(n)]!.camera === "face-on";
+    const result = store.result.value;
+    if (!faceOn) return;
+    if (onStep && !turnedByStep && result?.ok) {
+      turnedByStep = true;
+      void faceOn.look();
+    } else if (!onStep && turnedByStep) {
+      turnedByStep = false;
+      if (faceOn.state() !== "free") void faceOn.back();
+    }
+  });
+
+  const stopEverything = effect(() => {
+    everything.checked = store.settings.value.everything;
+    const n = store.settings.value.step;
+    if (n !== null) showNews(clampStep(n));
+  });
+
   let lastStep = -1;
   const stop = effect(() => {
     const n = store.settings.value.step;
+    document.documentElement.toggleAttribute("data-walkthrough", n !== null);
     if (n === null) {
       view.setFocus([]);
+      view.showConstruction?.(false);
+      lastStep = -1;
       return;
     }
     const i = clampStep(n);
@@ -111,10 +179,14 @@ export function mountWalkthrough(root: HTMLElement, store: Store, actions: Actio
     next.disabled = i === STEPS.length - 1;
     dotButtons.forEach((b, j) => b.setAttribute("aria-current", String(j === i)));
     view.setFocus(s.focus);
+    view.showConstruction?.(s.build === "p-uv");
   });
 
   return () => {
     stop();
+    stopCamera();
+    stopEverything();
+    view.showConstruction?.(false);
     for (const remove of removeKeys) remove();
     view.setFocus([]);
     root.replaceChildren();

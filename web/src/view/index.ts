@@ -27,6 +27,7 @@ import { FanView } from "./fan";
 import { mountFanLegend } from "./fan-legend";
 import { drawFaceLimit } from "./simplify-math";
 import { SolidView } from "./solid";
+import { ConstructionView, type BuiltArrow } from "./construction";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -52,6 +53,10 @@ export interface ViewHandle {
   voxelCount(): number;
   /** Solid mode: how many of the mesh's faces are drawn (a simplified copy stands in for a big mesh). */
   solidDrawnFaces(): number;
+  /** Walkthrough: build p = v1 + u e12 + v e13 as arrows (the barycentric step). */
+  showConstruction?(shown: boolean): void;
+  /** The construction's arrows as drawn now (empty while hidden); a test hook. */
+  construction?(): BuiltArrow[];
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
   drawnColor(name: string): string | null;
   dispose(): void;
@@ -92,6 +97,8 @@ export function mountView(
     redraw: () => stage.requestRender(),
   });
   stage.scene.add(solid.group);
+  const construction = new ConstructionView();
+  stage.scene.add(construction.group);
   const answerShown = signal(true);
 
   const removeLayout = stage.onLayout((s) => {
@@ -101,6 +108,7 @@ export function mountView(
     crossing.layout(s);
     handles.layout(s);
     solid.layout(s);
+    construction.layout(s);
   });
 
   const theme = options.look;
@@ -129,6 +137,10 @@ export function mountView(
       handles.setShown("r", !distanceMode);
       const solidMode = store.settings.value.mode === "solid";
       if (distanceMode || solidMode || !answerShown.value) crossing.group.visible = false;
+      stage.requestRender();
+    }),
+    effect(() => {
+      construction.update(store.result.value);
       stage.requestRender();
     }),
     effect(() => {
@@ -304,6 +316,11 @@ export function mountView(
     },
     voxelCount: () => solid.voxelCount,
     solidDrawnFaces: () => solid.drawnFaces,
+    showConstruction(shown) {
+      construction.setShown(shown);
+      stage.requestRender();
+    },
+    construction: () => construction.drawn(),
     distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;
