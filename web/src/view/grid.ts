@@ -1,13 +1,11 @@
-// The floor grid in the z = 0 plane and the x y z axes (neutral grey, so the quantity colours
-// stay reserved for r, e12, e13, n, P and the crossing point). Lines as GridHelper and
-// AxesHelper draw them, but one material per palette token, so they follow the theme.
-import { BufferGeometry, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Vector3 } from "three";
+// The floor grid in the z = 0 plane (neutral grey, so the quantity colours stay reserved for r,
+// e12, e13, n, P and the crossing point; the axes are view/axes.ts). Lines as GridHelper draws
+// them, but one material per palette token, so they follow the theme.
+import { BufferGeometry, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments } from "three";
 import type { ColorToken } from "../state/palette";
-import { makeLabel } from "./labels";
 import { themed } from "./theme";
 
 const GRID_SIZE = 10;
-const AXIS_LENGTH = 3;
 
 function lines(name: string, positions: number[], token: ColorToken): LineSegments<BufferGeometry, LineBasicMaterial> {
   const geometry = new BufferGeometry();
@@ -36,18 +34,5 @@ export function createGrid(): Group {
     group.add(floor);
   }
 
-  const L = AXIS_LENGTH;
-  group.add(lines("axes", [0, 0, 0, L, 0, 0, 0, 0, 0, 0, L, 0, 0, 0, 0, 0, 0, L], "grid.axes"));
-
-  const tips: [string, Vector3][] = [
-    ["x", new Vector3(AXIS_LENGTH + 0.2, 0, 0)],
-    ["y", new Vector3(0, AXIS_LENGTH + 0.2, 0)],
-    ["z", new Vector3(0, 0, AXIS_LENGTH + 0.2)],
-  ];
-  for (const [name, at] of tips) {
-    const label = makeLabel(name, { color: "page.muted", className: "rt-label--axis" });
-    label.position.copy(at);
-    group.add(label);
-  }
   return group;
 }

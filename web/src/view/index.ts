@@ -26,6 +26,8 @@ import type { ReadonlySignal } from "@preact/signals-core";
 import { FanView } from "./fan";
 import { mountFanLegend } from "./fan-legend";
 import { SolidView } from "./solid";
+import { AxesView } from "./axes";
+import { PlaneView, type PlaneGeometry } from "./plane";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -49,9 +51,18 @@ export interface ViewHandle {
   distanceRegion(): string | null;
   /** Solid mode: how many voxels are drawn (one InstancedMesh). */
   voxelCount(): number;
+  /** What is drawn of the plane, the drop lines and the ray, in world space (3D view only). */
+  planeGeometry?(): ViewGeometry;
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
   drawnColor(name: string): string | null;
   dispose(): void;
+}
+
+export interface ViewGeometry extends PlaneGeometry {
+  /** Whether the plane is drawn at all (not for a degenerate triangle, nor in solid mode). */
+  planeShown: boolean;
+  /** The ray's visible segments: "ray-forward" (P to the crossing, or on), "ray-after", "ray-backward". */
+  ray: { name: string; from: Vec3; to: Vec3 }[];
 }
 
 /** The 3/4 view from above, in front and to the right, used at start and by "Reset view". */
@@ -80,6 +91,9 @@ export function mountView(
   const distance = new DistanceView();
   const regions = new RegionsView();
   const fan = new FanView();
+  const plane = new PlaneView();
+  const axes = new AxesView();
+  stage.scene.add(plane.group, axes.group);
   stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
   stage.scene.add(distance.group, regions.group);
@@ -94,6 +108,7 @@ export function mountView(
     crossing.layout(s);
     handles.layout(s);
     solid.layout(s);
+    axes.layout(s);
   });
 
   const theme = options.look;
@@ -110,6 +125,8 @@ export function mountView(
       ray.update(scene);
       normal.update(scene);
       handles.update(scene);
+      plane.update(scene);
+      axes.update(scene);
       stage.requestRender();
     }),
     effect(() => {
@@ -122,6 +139,13 @@ export function mountView(
       handles.setShown("r", !distanceMode);
       const solidMode = store.settings.value.mode === "solid";
       if (distanceMode || solidMode || !answerShown.value) crossing.group.visible = false;
+      // The ray beyond the plane, the crossing's drop line and the tinted outside half-planes
+      // would each give the answer away: only with the crossing shown.
+      const result = store.result.value;
+      const shown = crossing.group.visible && result?.ok ? result.intersect : null;
+      ray.setCrossing(shown && !shown.behind ? shown.alpha : null);
+      plane.setCrossing(shown?.point ?? null);
+      plane.setTinted(store.settings.value.mode === "ray" && answerShown.value);
       stage.requestRender();
     }),
     effect(() => {
@@ -138,7 +162,7 @@ export function mountView(
       if (drawnSolid.length && drawn.every((x, i) => x === drawnSolid[i])) return;
       drawnSolid = drawn;
       solid.group.visible = solidMode;
-      for (const group of [triangle.group, normal.group]) group.visible = !solidMode;
+      for (const group of [triangle.group, normal.group, plane.group]) group.visible = !solidMode;
       for (const name of ["v1", "v2", "v3"] as const) handles.setShown(name, !solidMode);
       solid.setMesh(mesh);
       solid.setCrossings(solidMode ? answer : null, naive);
@@ -296,6 +320,11 @@ export function mountView(
       stage.root.dataset.focus = names.join(" ");
     },
     voxelCount: () => solid.voxelCount,
+    planeGeometry: () => ({
+      ...plane.geometry(),
+      planeShown: plane.group.visible && plane.geometry().corners !== null,
+      ray: ray.segments(),
+    }),
     distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;

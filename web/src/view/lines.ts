@@ -70,6 +70,12 @@ export class Segment {
     }
   }
 
+  /** The segment's ends as last set. */
+  ends(): { from: [number, number, number]; to: [number, number, number] } {
+    const s = this.array;
+    return { from: [s[0]!, s[1]!, s[2]!], to: [s[3]!, s[4]!, s[5]!] };
+  }
+
   get material(): LineMaterial {
     return this.line.material;
   }
