@@ -2,6 +2,7 @@
 // drop lines to the floor, the ray drawn differently beyond the plane, labels that never collide,
 // and a touch way to move a handle in depth.
 import { expect, test, type Page } from "./test";
+import cases from "../../web/src/cases/cases.json" with { type: "json" };
 import { currentScene, hashOf, openApp, pageErrors, settledScene, type Scene, type Vec3 } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
@@ -124,4 +125,120 @@ test("no plane for a degenerate triangle; no crossing, no cut of the ray when pa
   expectPlaneOf(g, parallel);
   expect(g.drops.map((d) => d.name)).toEqual(["P"]); // no crossing to drop from
   expect(g.ray.map((r) => r.name).sort()).toEqual(["ray-backward", "ray-forward"]);
+});
+
+interface Box {
+  label: string;
+  left: number;
+  top: number;
+  right: number;
+  bottom: number;
+}
+
+/** Waits until the camera has stopped (a case's framing is animated) and a frame is drawn. */
+async function still(page: Page): Promise<void> {
+  const camera = () =>
+    page.evaluate(() =>
+      JSON.stringify(
+        (window as unknown as { __raytri: { view: { cameraState(): unknown } } }).__raytri.view.cameraState(),
+      ),
+    );
+  let last = await camera();
+  await expect
+    .poll(async () => {
+      await page.waitForTimeout(250);
+      const now = await camera();
+      const same = now === last;
+      last = now;
+      return same;
+    })
+    .toBe(true);
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
+/** Every label box shown in the view, and the shown handles' centres on screen. */
+async function labelBoxes(page: Page): Promise<{ boxes: Box[]; handles: { name: string; x: number; y: number }[] }> {
+  return page.evaluate(() => {
+    const hook = (
+      window as unknown as {
+        __raytri: {
+          view: { screenPosition(n: string): { x: number; y: number } | null };
+          store: { settings: { value: { mode: string } } };
+        };
+      }
+    ).__raytri;
+    const view = document.querySelector('[data-testid="view"]')!.getBoundingClientRect();
+    const boxes = [...document.querySelectorAll<HTMLElement>(".rt-labels .rt-label")]
+      .filter((e) => e.style.display !== "none" && getComputedStyle(e).visibility !== "hidden")
+      .map((e) => {
+        const r = e.getBoundingClientRect();
+        return { label: e.dataset.label ?? "", left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+      })
+      .filter(
+        (b) =>
+          b.right > b.left && b.right > view.left && b.left < view.right && b.bottom > view.top && b.top < view.bottom,
+      );
+    const names =
+      hook.store.settings.value.mode === "distance" ? ["v1", "v2", "v3", "P"] : ["v1", "v2", "v3", "P", "r"];
+    const handles = names.flatMap((name) => {
+      const s = hook.view.screenPosition(name);
+      return s ? [{ name, ...s }] : [];
+    });
+    return { boxes, handles };
+  });
+}
+
+async function expectNoCollisions(page: Page, what: string): Promise<void> {
+  await still(page);
+  const { boxes, handles } = await labelBoxes(page);
+  expect(boxes.length, `${what}: labels shown`).toBeGreaterThan(5);
+  const overlaps: string[] = [];
+  for (let i = 0; i < boxes.length; i++)
+    for (let j = i + 1; j < boxes.length; j++) {
+      const [a, b] = [boxes[i]!, boxes[j]!];
+      const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+      const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+      if (w > 0.5 && h > 0.5) overlaps.push(`${a.label} × ${b.label}`);
+    }
+  for (const box of boxes)
+    for (const h of handles)
+      if (h.x > box.left && h.x < box.right && h.y > box.top && h.y < box.bottom)
+        overlaps.push(`${box.label} on ${h.name}`);
+  expect(overlaps, `${what}: overlapping labels`).toEqual([]);
+}
+
+test("labels never overlap each other nor cover a handle: default, every case, distance mode", async ({ page }) => {
+  test.setTimeout(600_000);
+  await openApp(page);
+  await settledScene(page);
+  await expectNoCollisions(page, "default scene");
+  await page.getByTestId("tab-gallery").click();
+  for (const c of cases) {
+    await page.getByTestId(`case-${c.name}`).click();
+    await settledScene(page);
+    await expectNoCollisions(page, c.name);
+  }
+  // The known case: "closest" used to cover v2's label when the closest point is v2.
+  await page.getByTestId("case-distance-vertex").click();
+  await settledScene(page);
+  await still(page);
+  const { boxes } = await labelBoxes(page);
+  expect(boxes.map((b) => b.label)).toEqual(expect.arrayContaining(["closest", "v2"]));
+  await openApp(page, "#mode=distance");
+  await settledScene(page);
+  await expectNoCollisions(page, "distance mode");
+});
+
+test("n's label hides when n points straight at the viewer", async ({ page }) => {
+  await openApp(page);
+  await settledScene(page);
+  const shown = () =>
+    page.locator('.rt-labels [data-label="n"]').evaluate((e) => (e as HTMLElement).style.display !== "none");
+  expect(await shown()).toBe(true);
+  await page.evaluate(() =>
+    (
+      window as unknown as { __raytri: { view: { setCamera(p: number[], t: number[]): void } } }
+    ).__raytri.view.setCamera([0.7, 0.6, 8], [0.7, 0.7, 0]),
+  );
+  await expect.poll(shown).toBe(false);
 });

@@ -14,6 +14,7 @@ import {
 import type { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
 import { HANDLE_NAMES, handlePosition, type Scene } from "../state/scene";
 import { makeLabel } from "./labels";
+import type { LabelEntry } from "./label-layout";
 import type { Stage } from "./stage";
 import { themed } from "./theme";
 
@@ -41,6 +42,8 @@ export class AxesView {
   private readonly lines: LineSegments<BufferGeometry, LineBasicMaterial>;
   private readonly letters: CSS2DObject[];
   private ticks: CSS2DObject[] = [];
+  private tickEntries: LabelEntry[] = [];
+  private readonly anchors = [new Vector3(), new Vector3(), new Vector3()];
   private lengths: [number, number, number] = [0, 0, 0];
   private readonly tip = new Vector3();
   private readonly probe = new Vector3();
@@ -88,13 +91,25 @@ export class AxesView {
       }
     });
     this.group.add(...this.ticks);
+    this.tickEntries = this.ticks.map((label) => ({
+      label,
+      anchor: label.position.clone(),
+      clear: () => 0,
+      atAnchor: true,
+      minor: true,
+    }));
     this.lines.geometry.setAttribute("position", new Float32BufferAttribute(positions, 3));
     this.lines.geometry.computeBoundingSphere();
   }
 
-  /** The tick labels (the label layout may hide one that would cover something that matters). */
-  tickLabels(): readonly CSS2DObject[] {
-    return this.ticks;
+  /** The axis letters: at their place unless it is taken. */
+  letterEntries(): LabelEntry[] {
+    return this.letters.map((label, i) => ({ label, anchor: this.anchors[i]!, clear: () => 6, atAnchor: true }));
+  }
+
+  /** The tick numbers: hidden where they would cover something that matters. */
+  tickLabels(): readonly LabelEntry[] {
+    return this.tickEntries;
   }
 
   /** Each letter at its axis's tip, or slid back along the axis to stay inside the view. */
@@ -112,6 +127,7 @@ export class AxesView {
       this.tip.set(0, 0, 0).setComponent(i, L);
       if (inside(this.tip)) {
         letter.position.copy(this.tip);
+        this.anchors[i]!.copy(this.tip);
         return;
       }
       // Bisect for the farthest point of the axis still in the view (the origin must be).
@@ -119,6 +135,7 @@ export class AxesView {
       let hi = L;
       if (!inside(this.tip.set(0, 0, 0))) {
         letter.position.set(0, 0, 0).setComponent(i, L);
+        this.anchors[i]!.copy(letter.position);
         return;
       }
       for (let k = 0; k < 12; k++) {
@@ -127,6 +144,7 @@ export class AxesView {
         else hi = mid;
       }
       letter.position.set(0, 0, 0).setComponent(i, lo);
+      this.anchors[i]!.copy(letter.position);
     });
   }
 }

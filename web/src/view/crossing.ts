@@ -2,9 +2,10 @@
 // always faces the camera, filled when the point is inside the triangle, hollow when it is only
 // on the triangle's plane, hollow and faint when it lies behind P (α < 0: the ray never gets
 // there, only the line through P does). Dimmed while Python's answer is late for the scene on screen.
-import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector3 } from "three";
+import { CircleGeometry, DoubleSide, Group, Mesh, MeshBasicMaterial, RingGeometry, Vector2, Vector3 } from "three";
 import type { Result } from "../state/result";
 import { makeLabel } from "./labels";
+import type { LabelEntry } from "./label-layout";
 import type { Stage } from "./stage";
 import { themed } from "./theme";
 
@@ -18,9 +19,10 @@ export class CrossingView {
   private readonly dotMaterial = markerMaterial();
   private readonly ring = new Mesh(new RingGeometry(0.62, 1, 40), this.ringMaterial);
   private readonly dot = new Mesh(new CircleGeometry(0.4, 32), this.dotMaterial);
-  private readonly label = makeLabel("p", { color: "point", className: "rt-label--ne" });
+  private readonly label = makeLabel("p", { color: "point" });
   private readonly point = new Vector3();
   private readonly toCamera = new Vector3();
+  private readonly screen = new Vector2();
 
   constructor() {
     this.group.name = "crossing";
@@ -28,7 +30,6 @@ export class CrossingView {
       mesh.renderOrder = 10; // drawn last and on top: never hidden inside the face or a line
       mesh.frustumCulled = false;
     }
-    this.label.center.set(0, 1); // bottom-left corner at the point; the class adds a gap
     this.group.add(this.ring, this.dot, this.label);
     this.group.visible = false;
   }
@@ -51,6 +52,18 @@ export class CrossingView {
       this.label.element.dataset.stale = stale;
       this.label.element.dataset.behind = String(behind);
     }
+  }
+
+  /** The label p, above and right of the ring, for the label layout. */
+  labelEntries(): LabelEntry[] {
+    return [{ label: this.label, anchor: this.point, clear: () => RING_RADIUS_PX + 2, direction: [1, -1] }];
+  }
+
+  /** The ring on screen (canvas CSS pixels), or null when it is not drawn. */
+  ringOnScreen(stage: Stage): { x: number; y: number; r: number } | null {
+    if (!this.group.visible) return null;
+    const { x, y } = stage.toScreen(this.point, this.screen);
+    return { x, y, r: RING_RADIUS_PX };
   }
 
   layout(stage: Stage): void {

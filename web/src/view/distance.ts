@@ -5,17 +5,17 @@ import { Group, Vector3 } from "three";
 import type { Result } from "../state/result";
 import { Segment } from "./lines";
 import { makeLabel } from "./labels";
+import type { LabelEntry } from "./label-layout";
 import type { Stage } from "./stage";
 
 export class DistanceView {
   readonly group = new Group();
   private readonly perpendicular = new Segment({ color: "n", width: 2.5, dash: { size: 0.08, gap: 0.06 } });
   private readonly shortest = new Segment({ color: "point", width: 4 });
-  private readonly footLabel = makeLabel("foot", { color: "n", symbol: false, className: "rt-label--ne" });
+  private readonly footLabel = makeLabel("foot", { color: "n", symbol: false });
   private readonly closestLabel = makeLabel("closest", {
     color: "point",
     symbol: false,
-    className: "rt-label--ne",
   });
   private readonly P = new Vector3();
   private readonly foot = new Vector3();
@@ -41,6 +41,14 @@ export class DistanceView {
     this.closestLabel.position.copy(this.closest);
     // One label when the foot is the closest point (region "face").
     this.footLabel.visible = c.region !== "face";
+  }
+
+  /** "closest" first (it matters more), then "foot", both above right of their points. */
+  labelEntries(): LabelEntry[] {
+    return [
+      { label: this.closestLabel, anchor: this.closest, clear: () => 6, direction: [1, -1] },
+      { label: this.footLabel, anchor: this.foot, clear: () => 6, direction: [1, -1] },
+    ];
   }
 
   layout(_stage: Stage): void {}

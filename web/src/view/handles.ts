@@ -9,6 +9,7 @@ import {
   MeshStandardMaterial,
   RingGeometry,
   SphereGeometry,
+  Vector2,
   Vector3,
 } from "three";
 import { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
@@ -31,6 +32,7 @@ export class HandlesView {
   private highlighted: HandleName | null = null;
   private readonly projected = new Vector3();
   private readonly inView = new Vector3();
+  private readonly onScreen = new Vector2();
   /** A soft halo around the highlighted handle (also readable for the near-black P). */
   private readonly halo: Mesh<SphereGeometry, MeshBasicMaterial>;
   /** The locked marker of each handle: a ring facing the camera and a padlock (DOM) beside it. */
@@ -136,6 +138,26 @@ export class HandlesView {
         this.halo.scale.copy(mesh.scale).multiplyScalar(1.6);
       }
     }
+  }
+
+  /** A handle's radius on screen in CSS pixels, as last laid out (hover, presenter mode included). */
+  radiusPx(stage: Stage, name: HandleName): number {
+    const mesh = this.meshes.get(name)!;
+    const wpp = stage.worldPerPixelAt(mesh.position);
+    return wpp > 0 ? mesh.scale.x / wpp : HANDLE_RADIUS_PX;
+  }
+
+  /** The shown handles as circles in canvas CSS pixels (for the label layout). */
+  circles(stage: Stage): { x: number; y: number; r: number }[] {
+    const out: { x: number; y: number; r: number }[] = [];
+    for (const [name, mesh] of this.meshes) {
+      if (!mesh.visible || !mesh.parent?.visible) continue;
+      const view = this.inView.copy(mesh.position).applyMatrix4(stage.camera.matrixWorldInverse);
+      if (view.z >= -stage.camera.near) continue;
+      const { x, y } = stage.toScreen(mesh.position, this.onScreen);
+      out.push({ x, y, r: this.radiusPx(stage, name) });
+    }
+    return out;
   }
 
   /** Where a handle is, in world coordinates (the scene last drawn). */

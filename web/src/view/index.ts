@@ -28,6 +28,7 @@ import { mountFanLegend } from "./fan-legend";
 import { SolidView } from "./solid";
 import { AxesView } from "./axes";
 import { PlaneView, type PlaneGeometry } from "./plane";
+import { LabelLayout } from "./label-layout";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -113,6 +114,20 @@ export function mountView(
 
   const theme = options.look;
   const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek(), [fan])) : () => {};
+  // After the views and the look (handle sizes): labels in priority order, clear of each other.
+  const labels = new LabelLayout();
+  const radius = (name: HandleName) => handles.radiusPx(stage, name);
+  const [v1Label, v2Label, v3Label, e12Label, e13Label] = triangle.labelEntries(radius);
+  const [pLabel, rLabel] = ray.labelEntries(radius);
+  labels.add(v1Label!, v2Label!, v3Label!, pLabel!, ...crossing.labelEntries(), ...distance.labelEntries());
+  labels.add(...normal.labelEntries(), rLabel!, e12Label!, e13Label!, ...axes.letterEntries());
+  labels.setMore(() => axes.tickLabels());
+  labels.setObstacles(() => {
+    const circles = handles.circles(stage);
+    const ring = crossing.ringOnScreen(stage);
+    return ring ? [...circles, ring] : circles;
+  });
+  const removeLabels = stage.onLayout(() => labels.layout(stage));
 
   const hovered = signal<HandleName | null>(null);
   let drawnSolid: unknown[] = [];
@@ -345,6 +360,7 @@ export function mountView(
       detachDrag();
       for (const dispose of disposers) dispose();
       removeLayout();
+      removeLabels();
       removeHint();
       lockHint.dispose();
       fan.dispose();

@@ -5,6 +5,7 @@ import { Group, Vector3 } from "three";
 import type { Scene, Vec3 } from "../state/scene";
 import { Arrow, Segment } from "./lines";
 import { makeLabel, placeBeside } from "./labels";
+import type { LabelEntry } from "./label-layout";
 import type { Stage } from "./stage";
 
 /** "Infinite" in world units: far beyond any sensible scene, well inside the camera's far plane. */
@@ -30,6 +31,7 @@ export class RayView {
   private readonly dir = new Vector3();
   private readonly far = new Vector3();
   private readonly cut = new Vector3();
+  private readonly middle = new Vector3();
   private scene: Scene | null = null;
   /** Python's α of the crossing ahead of P, or null (none, behind P, or not to be shown). */
   private alpha: number | null = null;
@@ -84,8 +86,17 @@ export class RayView {
     this.arrow.set(this.P, this.tip);
   }
 
+  /** P's label (outside its sphere) and r's (beside its arrow), for the label layout. */
+  labelEntries(handleRadius: (name: "P") => number): LabelEntry[] {
+    return [
+      { label: this.pLabel, anchor: this.P, clear: () => handleRadius("P") + 3 },
+      { label: this.rLabel, anchor: this.middle, clear: () => 5 },
+    ];
+  }
+
   layout(stage: Stage): void {
     this.arrow.layout(stage);
+    this.middle.addVectors(this.P, this.tip).multiplyScalar(0.5);
     // r beside the middle of its arrow; P beside P on the other side.
     placeBeside(this.rLabel, this.P, this.tip, 0.5, LABEL_GAP_PX, 1, stage);
     placeBeside(this.pLabel, this.P, this.tip, 0, LABEL_GAP_PX, -1, stage);

@@ -4,6 +4,7 @@ import { BufferAttribute, BufferGeometry, DoubleSide, Group, Mesh, MeshBasicMate
 import type { Scene } from "../state/scene";
 import { Arrow, Segment } from "./lines";
 import { makeLabel, placeAway } from "./labels";
+import type { LabelEntry } from "./label-layout";
 import type { Stage } from "./stage";
 import { themed } from "./theme";
 
@@ -65,6 +66,20 @@ export class TriangleView {
     this.e12.set(v1, v2);
     this.e13.set(v1, v3);
     this.e23.set(v2, v3);
+  }
+
+  /** The vertex labels (outside their spheres) and the edge labels, for the label layout. */
+  labelEntries(handleRadius: (name: "v1" | "v2" | "v3") => number): LabelEntry[] {
+    const names = ["v1", "v2", "v3"] as const;
+    return [
+      ...this.vertexLabels.map((label, i) => ({
+        label,
+        anchor: this.v[i]!,
+        clear: () => handleRadius(names[i]!) + 3,
+      })),
+      { label: this.e12Label, anchor: this.mid, clear: () => 4 },
+      { label: this.e13Label, anchor: this.mid2, clear: () => 4 },
+    ];
   }
 
   layout(stage: Stage): void {
