@@ -242,3 +242,65 @@ test("n's label hides when n points straight at the viewer", async ({ page }) =>
   );
   await expect.poll(shown).toBe(false);
 });
+
+test.describe("on a phone", () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+
+  type Point = { x: number; y: number };
+  async function finger(page: Page, from: Point, to: Point, steps = 10): Promise<void> {
+    const cdp = await page.context().newCDPSession(page);
+    const at = (t: number) => [{ x: from.x + (to.x - from.x) * t, y: from.y + (to.y - from.y) * t, id: 0 }];
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
+    for (let s = 1; s <= steps; s++)
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(s / steps) });
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+    await cdp.detach();
+  }
+  const z = async (page: Page, name: string) => Number(await page.getByTestId(`input-${name}-z`).inputValue());
+  const xy = async (page: Page, name: string) => [
+    await page.getByTestId(`input-${name}-x`).inputValue(),
+    await page.getByTestId(`input-${name}-y`).inputValue(),
+  ];
+
+  test("a finger on P, then ↕ z: a one-finger drag up raises P's z and nothing else", async ({ page }) => {
+    await openApp(page);
+    await settledScene(page);
+    const toggle = page.getByTestId("depth-toggle");
+    await expect(toggle).toBeHidden(); // nothing picked yet
+    const p = (await screen(page, "P"))!;
+    await finger(page, p, p, 1); // a tap picks P
+    await expect(toggle).toBeVisible();
+    await toggle.tap();
+    await expect(toggle).toHaveAttribute("aria-pressed", "true");
+    const before = { z: await z(page, "P"), xy: await xy(page, "P"), scene: await currentScene(page) };
+    const start = (await screen(page, "P"))!;
+    await finger(page, start, { x: start.x + 15, y: start.y - 60 });
+    await expect.poll(() => z(page, "P")).toBeGreaterThan(before.z + 0.2);
+    expect(await xy(page, "P")).toEqual(before.xy); // only the height moved
+    const after = await settledScene(page);
+    expect(after.v1).toEqual(before.scene.v1);
+    expect(after.r).toEqual(before.scene.r);
+    // Down again, then the toggle off: a drag moves in the plane facing the camera as before.
+    const raised = await z(page, "P");
+    const now = (await screen(page, "P"))!;
+    await finger(page, now, { x: now.x, y: now.y + 30 });
+    await expect.poll(() => z(page, "P")).toBeLessThan(raised);
+    await toggle.tap();
+    await expect(toggle).toHaveAttribute("aria-pressed", "false");
+    const flat = (await screen(page, "P"))!;
+    const xyBefore = await xy(page, "P");
+    await finger(page, flat, { x: flat.x + 40, y: flat.y });
+    await expect.poll(() => xy(page, "P")).not.toEqual(xyBefore);
+  });
+
+  test("the depth toggle respects locks: a fixed handle is not picked", async ({ page }) => {
+    await openApp(page, "#lock=P");
+    await settledScene(page);
+    const p = (await screen(page, "P"))!;
+    await finger(page, p, p, 1);
+    await expect(page.getByTestId("depth-toggle")).toBeHidden();
+    const v2 = (await screen(page, "v2"))!;
+    await finger(page, v2, v2, 1);
+    await expect(page.getByTestId("depth-toggle")).toBeVisible();
+  });
+});

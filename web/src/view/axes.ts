@@ -25,6 +25,7 @@ const TICK = 0.06;
 /** Keep letters this many CSS pixels inside the view's edge (more at the bottom: the hint and "Reset view"). */
 const MARGIN_PX = 14;
 const BOTTOM_PX = 48;
+const SAMPLES = 16;
 
 /** The length of each axis: past the scene's largest coordinate along it, at least 3 units. */
 export function axisLengths(scene: Scene): [number, number, number] {
@@ -130,17 +131,19 @@ export class AxesView {
         this.anchors[i]!.copy(this.tip);
         return;
       }
-      // Bisect for the farthest point of the axis still in the view (the origin must be).
-      let lo = 0;
-      let hi = L;
-      if (!inside(this.tip.set(0, 0, 0))) {
-        letter.position.set(0, 0, 0).setComponent(i, L);
+      // The farthest sampled point of the axis still in the view, refined by bisection.
+      const at = (t: number) => this.tip.set(0, 0, 0).setComponent(i, t);
+      let lo = -1;
+      for (let k = SAMPLES; k >= 0 && lo < 0; k--) if (inside(at((L * k) / SAMPLES))) lo = (L * k) / SAMPLES;
+      if (lo < 0) {
+        letter.position.set(0, 0, 0).setComponent(i, L); // none of it is in view
         this.anchors[i]!.copy(letter.position);
         return;
       }
-      for (let k = 0; k < 12; k++) {
+      let hi = Math.min(L, lo + L / SAMPLES);
+      for (let k = 0; k < 8; k++) {
         const mid = (lo + hi) / 2;
-        if (inside(this.tip.set(0, 0, 0).setComponent(i, mid))) lo = mid;
+        if (inside(at(mid))) lo = mid;
         else hi = mid;
       }
       letter.position.set(0, 0, 0).setComponent(i, lo);

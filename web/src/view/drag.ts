@@ -34,6 +34,10 @@ export interface DragEvents {
   onHover(name: HandleName | null): void;
   /** Whether a handle is fixed (by the embedding page): it shows a "not allowed" cursor. */
   isLocked?(name: HandleName): boolean;
+  /** A finger came down on a handle (its name) or on the background (null). */
+  onTouchPick?(name: HandleName | null): void;
+  /** Whether a touch drag moves along the world z axis only (the view's depth toggle). */
+  touchDepth?(): boolean;
 }
 
 export interface DragOptions extends DragEvents {
@@ -166,12 +170,15 @@ export function attachDrag(options: DragOptions): () => void {
       return;
     }
     if (event.pointerType === "mouse" && event.button !== 0) return;
+    if ((event.target as Element | null)?.closest?.("button")) return; // the view's own buttons
     const name = pick(event);
+    if (event.pointerType === "touch") options.onTouchPick?.(name);
     if (!name) return; // the background: OrbitControls orbits, zooms and pans
     event.stopPropagation(); // capture phase on the root: the canvas (OrbitControls) never sees it
     event.preventDefault();
     if (!options.onStart(name)) return; // refused (locked; onStart says so): neither a drag nor an orbit
     const start = handles.position(name).clone();
+    const zOnly = event.pointerType === "touch" && options.touchDepth?.() === true;
     pointerRay(null, event.clientX, event.clientY);
     drag = {
       pointerId: event.pointerId,
@@ -180,8 +187,8 @@ export function attachDrag(options: DragOptions): () => void {
       startRayOrigin: raycaster.ray.origin.clone(),
       startRayDir: raycaster.ray.direction.clone(),
       rect: stage.canvas.getBoundingClientRect(),
-      mode: event.shiftKey || event.altKey ? "depth" : "plane",
-      axis: null,
+      mode: zOnly ? "axis" : event.shiftKey || event.altKey ? "depth" : "plane",
+      axis: zOnly ? 2 : null,
       base: start.clone(),
       baseY: event.clientY,
       offset: new Vector3(),

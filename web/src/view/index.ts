@@ -29,6 +29,7 @@ import { SolidView } from "./solid";
 import { AxesView } from "./axes";
 import { PlaneView, type PlaneGeometry } from "./plane";
 import { LabelLayout } from "./label-layout";
+import { createDepthToggle } from "./depth-toggle";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -222,6 +223,7 @@ export function mountView(
     }),
   ];
 
+  const depthToggle = createDepthToggle(stage.root, () => stage.requestRender());
   const detachDrag = attachDrag({
     stage,
     handles,
@@ -233,6 +235,8 @@ export function mountView(
     onCancel: () => actions.cancelDrag(),
     onHover: (name) => (hovered.value = name),
     isLocked: (name) => isLocked(store.settings.peek(), name),
+    onTouchPick: (name) => depthToggle.select(name && !isLocked(store.settings.peek(), name) ? name : null),
+    touchDepth: () => depthToggle.active(),
   });
 
   /** Where the camera should be to frame the handles (and `extra`, e.g. the crossing). */
@@ -358,6 +362,7 @@ export function mountView(
       if (tween) cancelAnimationFrame(tween);
       removeLook();
       detachDrag();
+      depthToggle.dispose();
       for (const dispose of disposers) dispose();
       removeLayout();
       removeLabels();

@@ -38,6 +38,8 @@ export interface LabelEntry {
 
 /** Space kept between two label boxes, and between a box and a handle. */
 const PAD_PX = 2;
+/** A minor label keeps farther from a handle: a tick's number beside v2 would read as v2's. */
+const MINOR_PAD_PX = 14;
 /** Turns tried round the anchor, from the preferred side (degrees). */
 const TURNS = [0, 40, -40, 80, -80, 120, -120, 160, -160, 180];
 /** Extra distance tried when no turn is free. */
@@ -48,10 +50,10 @@ const overlapArea = (a: Box, b: Box): number =>
   Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) + PAD_PX);
 
 /** How deep a circle reaches into a box (0: clear of it, with the padding). */
-function circleIntrusion(box: Box, c: Circle): number {
+function circleIntrusion(box: Box, c: Circle, pad: number): number {
   const dx = Math.max(box.left - c.x, 0, c.x - box.right);
   const dy = Math.max(box.top - c.y, 0, c.y - box.bottom);
-  return Math.max(0, c.r + PAD_PX - Math.hypot(dx, dy));
+  return Math.max(0, c.r + pad - Math.hypot(dx, dy));
 }
 
 function shownInScene(object: Object3D): boolean {
@@ -130,7 +132,7 @@ export class LabelLayout {
         const box = { left: x - w / 2, top: y - h / 2, right: x + w / 2, bottom: y + h / 2 };
         let cost = 0;
         for (const other of placed) cost += overlapArea(box, other);
-        for (const c of obstacles) cost += circleIntrusion(box, c) * (w + h);
+        for (const c of obstacles) cost += circleIntrusion(box, c, entry.minor ? MINOR_PAD_PX : PAD_PX) * (w + h);
         const outside =
           Math.max(0, -box.left) +
           Math.max(0, box.right - width) +
