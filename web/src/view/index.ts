@@ -28,6 +28,10 @@ import { mountFanLegend } from "./fan-legend";
 import { drawFaceLimit } from "./simplify-math";
 import { SolidView } from "./solid";
 import { ConstructionView, type BuiltArrow } from "./construction";
+import { AxesView } from "./axes";
+import { PlaneView, type PlaneGeometry } from "./plane";
+import { LabelLayout } from "./label-layout";
+import { createDepthToggle } from "./depth-toggle";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -57,9 +61,18 @@ export interface ViewHandle {
   showConstruction?(shown: boolean): void;
   /** The construction's arrows as drawn now (empty while hidden); a test hook. */
   construction?(): BuiltArrow[];
+  /** What is drawn of the plane, the drop lines and the ray, in world space (3D view only). */
+  planeGeometry?(): ViewGeometry;
   /** The colour (#rrggbb) the named object ("grid-major", "guide-drop", "handle-P", …) was last drawn in. */
   drawnColor(name: string): string | null;
   dispose(): void;
+}
+
+export interface ViewGeometry extends PlaneGeometry {
+  /** Whether the plane is drawn at all (not for a degenerate triangle, nor in solid mode). */
+  planeShown: boolean;
+  /** The ray's visible segments: "ray-forward" (P to the crossing, or on), "ray-after", "ray-backward". */
+  ray: { name: string; from: Vec3; to: Vec3 }[];
 }
 
 /** The 3/4 view from above, in front and to the right, used at start and by "Reset view". */
@@ -88,6 +101,9 @@ export function mountView(
   const distance = new DistanceView();
   const regions = new RegionsView();
   const fan = new FanView();
+  const plane = new PlaneView();
+  const axes = new AxesView();
+  stage.scene.add(plane.group, axes.group);
   stage.scene.add(fan.group);
   stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
   stage.scene.add(distance.group, regions.group);
@@ -109,10 +125,25 @@ export function mountView(
     handles.layout(s);
     solid.layout(s);
     construction.layout(s);
+    axes.layout(s);
   });
 
   const theme = options.look;
   const removeLook = theme ? stage.onLayout(() => applyLook(stage, theme.peek(), [fan])) : () => {};
+  // After the views and the look (handle sizes): labels in priority order, clear of each other.
+  const labels = new LabelLayout();
+  const radius = (name: HandleName) => handles.radiusPx(stage, name);
+  const [v1Label, v2Label, v3Label, e12Label, e13Label] = triangle.labelEntries(radius);
+  const [pLabel, rLabel] = ray.labelEntries(radius);
+  labels.add(v1Label!, v2Label!, v3Label!, pLabel!, ...crossing.labelEntries(), ...distance.labelEntries());
+  labels.add(...normal.labelEntries(), rLabel!, e12Label!, e13Label!, ...axes.letterEntries());
+  labels.setMore(() => axes.tickLabels());
+  labels.setObstacles(() => {
+    const circles = handles.circles(stage);
+    const ring = crossing.ringOnScreen(stage);
+    return ring ? [...circles, ring] : circles;
+  });
+  const removeLabels = stage.onLayout(() => labels.layout(stage));
 
   const hovered = signal<HandleName | null>(null);
   let drawnSolid: unknown[] = [];
@@ -125,6 +156,8 @@ export function mountView(
       ray.update(scene);
       normal.update(scene);
       handles.update(scene);
+      plane.update(scene);
+      axes.update(scene);
       stage.requestRender();
     }),
     effect(() => {
@@ -137,6 +170,13 @@ export function mountView(
       handles.setShown("r", !distanceMode);
       const solidMode = store.settings.value.mode === "solid";
       if (distanceMode || solidMode || !answerShown.value) crossing.group.visible = false;
+      // The ray beyond the plane, the crossing's drop line and the tinted outside half-planes
+      // would each give the answer away: only with the crossing shown.
+      const result = store.result.value;
+      const shown = crossing.group.visible && result?.ok ? result.intersect : null;
+      ray.setCrossing(shown && !shown.behind ? shown.alpha : null);
+      plane.setCrossing(shown?.point ?? null);
+      plane.setTinted(store.settings.value.mode === "ray" && answerShown.value);
       stage.requestRender();
     }),
     effect(() => {
@@ -157,7 +197,7 @@ export function mountView(
       if (drawnSolid.length && drawn.every((x, i) => x === drawnSolid[i])) return;
       drawnSolid = drawn;
       solid.setShown(solidMode);
-      for (const group of [triangle.group, normal.group]) group.visible = !solidMode;
+      for (const group of [triangle.group, normal.group, plane.group]) group.visible = !solidMode;
       for (const name of ["v1", "v2", "v3"] as const) handles.setShown(name, !solidMode);
       solid.setMesh(mesh);
       solid.setCrossings(solidMode ? answer : null, naive);
@@ -202,6 +242,7 @@ export function mountView(
     }),
   ];
 
+  const depthToggle = createDepthToggle(stage.root, () => stage.requestRender());
   const detachDrag = attachDrag({
     stage,
     handles,
@@ -213,6 +254,8 @@ export function mountView(
     onCancel: () => actions.cancelDrag(),
     onHover: (name) => (hovered.value = name),
     isLocked: (name) => isLocked(store.settings.peek(), name),
+    onTouchPick: (name) => depthToggle.select(name && !isLocked(store.settings.peek(), name) ? name : null),
+    touchDepth: () => depthToggle.active(),
   });
 
   /** Where the camera should be to frame the handles (and `extra`, e.g. the crossing). */
@@ -321,6 +364,11 @@ export function mountView(
       stage.requestRender();
     },
     construction: () => construction.drawn(),
+    planeGeometry: () => ({
+      ...plane.geometry(),
+      planeShown: plane.group.visible && plane.geometry().corners !== null,
+      ray: ray.segments(),
+    }),
     distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;
@@ -339,8 +387,10 @@ export function mountView(
       if (tween) cancelAnimationFrame(tween);
       removeLook();
       detachDrag();
+      depthToggle.dispose();
       for (const dispose of disposers) dispose();
       removeLayout();
+      removeLabels();
       removeHint();
       lockHint.dispose();
       fan.dispose();
