@@ -117,6 +117,16 @@ export function mountView(
   stage.scene.add(construction.group);
   const answerShown = signal(true);
 
+  // The plane's patch and the axes are rebuilt once per frame, not per pointer move: a drag
+  // storm sends many scenes between two frames.
+  let planeScene: Scene | null = null;
+  const flushPlane = (): void => {
+    if (!planeScene) return;
+    plane.update(planeScene);
+    axes.update(planeScene);
+    planeScene = null;
+  };
+  const removePlane = stage.onLayout(flushPlane);
   const removeLayout = stage.onLayout((s) => {
     triangle.layout(s);
     ray.layout(s);
@@ -156,8 +166,7 @@ export function mountView(
       ray.update(scene);
       normal.update(scene);
       handles.update(scene);
-      plane.update(scene);
-      axes.update(scene);
+      planeScene = scene;
       stage.requestRender();
     }),
     effect(() => {
@@ -364,11 +373,14 @@ export function mountView(
       stage.requestRender();
     },
     construction: () => construction.drawn(),
-    planeGeometry: () => ({
-      ...plane.geometry(),
-      planeShown: plane.group.visible && plane.geometry().corners !== null,
-      ray: ray.segments(),
-    }),
+    planeGeometry: () => {
+      flushPlane();
+      return {
+        ...plane.geometry(),
+        planeShown: plane.group.visible && plane.geometry().corners !== null,
+        ray: ray.segments(),
+      };
+    },
     distanceRegion: () => (regions.group.visible ? regions.highlighted : null),
     showAnswer(visible) {
       answerShown.value = visible;
@@ -380,6 +392,7 @@ export function mountView(
     },
     capture() {
       // Same frame as the read: the drawing buffer is cleared after a frame is composited.
+      flushPlane();
       stage.renderer.render(stage.scene, stage.camera);
       return { canvas: stage.canvas, root: stage.root };
     },
@@ -389,6 +402,7 @@ export function mountView(
       detachDrag();
       depthToggle.dispose();
       for (const dispose of disposers) dispose();
+      removePlane();
       removeLayout();
       removeLabels();
       removeHint();
