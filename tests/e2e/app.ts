@@ -15,6 +15,16 @@ export async function openApp(page: Page, hash = ""): Promise<void> {
 
 export const pageErrors = (page: Page): string[] => (page as Page & { __errors?: string[] }).__errors ?? [];
 
+/** Where a handle is drawn, in the page's CSS pixels (the view's test hook). */
+export const screen = (page: Page, name: string): Promise<{ x: number; y: number }> =>
+  page.evaluate(
+    (n) =>
+      (
+        window as unknown as { __raytri: { view: { screenPosition(n: string): { x: number; y: number } } } }
+      ).__raytri.view.screenPosition(n),
+    name,
+  );
+
 /** The scene the store holds right now. */
 export const currentScene = (page: Page): Promise<Scene> =>
   page.evaluate(

@@ -3,7 +3,7 @@
 // and a touch way to move a handle in depth.
 import { expect, test, type Page } from "./test";
 import cases from "../../web/src/cases/cases.json" with { type: "json" };
-import { currentScene, hashOf, openApp, pageErrors, settledScene, type Scene, type Vec3 } from "./app";
+import { currentScene, hashOf, openApp, pageErrors, settledScene, type Scene, type Vec3, screen } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -20,15 +20,6 @@ interface Geometry {
 const geometry = (page: Page): Promise<Geometry> =>
   page.evaluate(() =>
     (window as unknown as { __raytri: { view: { planeGeometry(): Geometry } } }).__raytri.view.planeGeometry(),
-  );
-
-const screen = (page: Page, name: string) =>
-  page.evaluate(
-    (n) =>
-      (
-        window as unknown as { __raytri: { view: { screenPosition(n: string): { x: number; y: number } } } }
-      ).__raytri.view.screenPosition(n),
-    name,
   );
 
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];

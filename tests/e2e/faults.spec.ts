@@ -1,7 +1,7 @@
 // Faults: the worker dies (terminated from the test), Pyodide or numpy fails to load, and a
 // storm of pointer events. The page must recover by itself and never show a stale answer.
 import { expect, test, type Page } from "./test";
-import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene, type Scene } from "./app";
+import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene, type Scene, screen } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -14,8 +14,6 @@ type Raytri = {
 };
 
 const kill = (page: Page) => page.evaluate(() => (window as unknown as Raytri).__raytri.solver.killWorkerForTest());
-const screen = (page: Page, name: string) =>
-  page.evaluate((n) => (window as unknown as Raytri).__raytri.view.screenPosition(n), name);
 
 /** What the page claims right now: is the shown answer current, and for which scene. */
 const claim = (page: Page) =>

@@ -1,19 +1,19 @@
 // Real input: pointer drags in the 3D view, the keyboard, typed coordinates.
 import { expect, test, type Page } from "./test";
-import { currentScene, expectPythonMatches, numbers, openApp, pageErrors, settledScene, type Vec3 } from "./app";
+import {
+  currentScene,
+  expectPythonMatches,
+  numbers,
+  openApp,
+  pageErrors,
+  settledScene,
+  type Vec3,
+  screen,
+} from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
 type Handle = "v1" | "v2" | "v3" | "P" | "r";
-const screen = (page: Page, name: Handle) =>
-  page.evaluate(
-    (n) =>
-      (
-        window as unknown as { __raytri: { view: { screenPosition(n: string): { x: number; y: number } } } }
-      ).__raytri.view.screenPosition(n),
-    name,
-  );
-
 async function drag(page: Page, name: Handle, dx: number, dy: number, steps = 12): Promise<void> {
   const start = await screen(page, name);
   await page.mouse.move(start.x, start.y);

@@ -2,7 +2,7 @@
 // rewriting their numbers in place, "updating…" appears only when Python's answer is really
 // late, and a software renderer draws coarser only while something moves.
 import { expect, test, type Page } from "./test";
-import { currentScene, openApp, pageErrors, settledScene, value } from "./app";
+import { currentScene, openApp, pageErrors, settledScene, value, screen } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -16,8 +16,6 @@ type Hook = {
   };
 };
 const hook = (page: Page) => page.evaluate(() => (window as unknown as Hook).__raytri.view.quality);
-const screen = (page: Page, name: string) =>
-  page.evaluate((n) => (window as unknown as Hook).__raytri.view.screenPosition(n), name);
 const bufferWidth = (page: Page) =>
   page
     .locator("#stage canvas")

@@ -1,7 +1,7 @@
 // Locked handles (lock=… in the link, an embedding page's choice) stay put on every input path,
 // and the page says why; only the embedding page itself may move them.
 import { expect, test, type Page } from "./test";
-import { currentScene, openApp, pageErrors, settledScene, type Scene } from "./app";
+import { currentScene, openApp, pageErrors, settledScene, type Scene, screen } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
@@ -13,15 +13,6 @@ async function expectRefused(page: Page, why: RegExp): Promise<void> {
   await expect(page.getByTestId("notices")).toContainText(why);
   expect(await currentScene(page)).toEqual(DEFAULT);
 }
-
-const screen = (page: Page, name: string) =>
-  page.evaluate(
-    (n) =>
-      (
-        window as unknown as { __raytri: { view: { screenPosition(n: string): { x: number; y: number } } } }
-      ).__raytri.view.screenPosition(n),
-    name,
-  );
 
 test("a drag of a locked handle says so and neither moves it nor orbits", async ({ page }) => {
   await openApp(page, ALL);

@@ -1,21 +1,12 @@
 // A phone (390×844 and landscape): one finger drags a handle or orbits, two fingers zoom, and the
 // page fits the width. Touch goes through CDP's Input.dispatchTouchEvent, as a real finger would.
 import { expect, test, type CDPSession, type Page } from "./test";
-import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene } from "./app";
+import { currentScene, expectPythonMatches, openApp, pageErrors, settledScene, screen } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
 
 type Point = { x: number; y: number };
-const screen = (page: Page, name: string): Promise<Point> =>
-  page.evaluate(
-    (n) =>
-      (window as unknown as { __raytri: { view: { screenPosition(n: string): Point } } }).__raytri.view.screenPosition(
-        n,
-      ),
-    name,
-  );
-
 /** Fingers move together from `from` to `to` (one array entry per finger). */
 async function touch(cdp: CDPSession, from: Point[], to: Point[], steps = 10): Promise<void> {
   const at = (t: number) =>

@@ -1,20 +1,11 @@
 // A way back and a way in: undo/redo of scene changes (a drag is one step) by keys and buttons,
 // Ctrl+Z left to text boxes, Reset scene, the first visit's prompt, and the "?" overlay.
 import { expect, test, type Page } from "./test";
-import { currentScene, openApp, pageErrors, settledScene, value } from "./app";
+import { currentScene, openApp, pageErrors, settledScene, value, screen } from "./app";
 
 test.afterEach(({ page }) => expect(pageErrors(page)).toEqual([]));
 
 type Point = { x: number; y: number };
-const screen = (page: Page, name: string): Promise<Point> =>
-  page.evaluate(
-    (n) =>
-      (window as unknown as { __raytri: { view: { screenPosition(n: string): Point } } }).__raytri.view.screenPosition(
-        n,
-      ),
-    name,
-  );
-
 /** What the page shows: the v2 coordinate boxes and Python's α, u, v. */
 async function shown(page: Page) {
   await settledScene(page);
