@@ -134,7 +134,8 @@ if (import.meta.url === pathToFileURL(process.argv[1]).href) {
     await context.addInitScript(() => Object.assign(window, { __raytriHooks: true }));
     all.push(await benchSolid(await context.newPage(), server.url));
     await context.close();
-    console.error(`bench-solid: run ${i + 1} of ${runs} done`);
+    // each run as it ends: a later run that fails loses nothing
+    console.error(`bench-solid: run ${i + 1} of ${runs}: ${JSON.stringify(all[i])}`);
   }
   await browser.close();
   await server.close();
