@@ -2,7 +2,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { SolverClient } from "../../web/src/solver/client";
 import type { ToWorker } from "../../web/src/solver/protocol";
-import { FakeWorker as BaseWorker, at } from "./fake-worker";
+import { FakeWorker as BaseWorker, at, fakeClient } from "./fake-worker";
 import type { EngineState } from "../../web/src/state/result";
 import type { FanResult } from "../../web/src/state/fan";
 
@@ -15,27 +15,17 @@ class FakeWorker extends BaseWorker {
 }
 
 function setup(heartbeatMs = 0) {
-  const workers: FakeWorker[] = [];
   const engine: EngineState[] = [];
   const fans: FanResult[] = [];
-  const client = new SolverClient({
-    createWorker: () => {
-      const w = new FakeWorker();
-      workers.push(w);
-      return w;
-    },
-    init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
+  const t = fakeClient(FakeWorker, {
     onEngine: (s) => engine.push(s),
-    onResult: () => undefined,
     onFan: (f) => fans.push(f),
     solveTimeoutMs: 1000,
     loadTimeoutMs: 1000,
     fanTimeoutMs: 2000,
     heartbeatMs,
   });
-  const worker = () => workers.at(-1)!;
-  const ready = () => worker().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
-  return { client, workers, worker, engine, fans, ready };
+  return { ...t, engine, fans };
 }
 
 beforeEach(() => vi.useFakeTimers());
@@ -164,18 +154,15 @@ describe("SolverClient start-up watch", () => {
 describe("SolverClient edited solvers and Reset", () => {
   it("tags answers with the solver that gave them, and Reset starts a fresh worker with the shipped one", async () => {
     const results: string[] = [];
-    const workers: FakeWorker[] = [];
-    const client = new SolverClient({
-      createWorker: () => {
-        workers.push(new FakeWorker());
-        return workers.at(-1)!;
-      },
-      init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
-      onEngine: () => {},
+    const {
+      client,
+      workers,
+      worker: w,
+      ready,
+    } = fakeClient(FakeWorker, {
       onResult: (r) => results.push(r.solver ?? "?"),
     });
-    const w = () => workers.at(-1)!;
-    w().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
+    ready();
     client.solve(at(1));
     w().emit({ type: "answer", id: w().last("solve").id, json: "{}", ms: 1 });
     const loaded = client.loadSolver({ "intersect.py": "x" }, at(1));
@@ -185,7 +172,7 @@ describe("SolverClient edited solvers and Reset", () => {
     const fresh = client.freshStart();
     expect(workers).toHaveLength(2);
     expect(workers[0]!.terminated).toBe(true);
-    w().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
+    ready();
     expect(await fresh).toEqual({ ok: true });
     w().emit({ type: "answer", id: w().last("solve").id, json: "{}", ms: 1 });
     expect(results).toEqual(["shipped", "edited", "shipped"]);

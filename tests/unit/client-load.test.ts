@@ -2,25 +2,17 @@
 // a time, a refused edit keeps the last good result, and a hang is stopped by the watchdog.
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { SolverClient, type LoadOutcome } from "../../web/src/solver/client";
-import { FakeWorker, at } from "./fake-worker";
+import { FakeWorker, at, fakeClient } from "./fake-worker";
 
 function setup() {
-  const workers: FakeWorker[] = [];
   const results: string[] = [];
-  const client = new SolverClient({
-    createWorker: () => {
-      workers.push(new FakeWorker());
-      return workers.at(-1)!;
-    },
-    init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
-    onEngine: () => {},
+  const t = fakeClient(FakeWorker, {
     onResult: (r) => results.push(JSON.stringify(r.scene)),
     solveTimeoutMs: 1000,
     loadTimeoutMs: 1000,
   });
-  const worker = () => workers.at(-1)!;
-  worker().emit({ type: "ready", versions: {}, startMs: 1, fromSnapshot: false });
-  return { client, workers, worker, results };
+  t.ready();
+  return { ...t, results };
 }
 
 beforeEach(() => vi.useFakeTimers());

@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { SolverClient } from "../../web/src/solver/client";
-import { FakeWorker as BaseWorker, at } from "./fake-worker";
+import { FakeWorker as BaseWorker, at, fakeClient } from "./fake-worker";
 import type { EngineState, Result } from "../../web/src/state/result";
 import { DEFAULT_SCENE } from "../../web/src/state/scene";
 
@@ -15,24 +15,15 @@ class FakeWorker extends BaseWorker {
 }
 
 function setup() {
-  const workers: FakeWorker[] = [];
   const engine: EngineState[] = [];
   const results: Result[] = [];
-  const client = new SolverClient({
-    createWorker: () => {
-      const w = new FakeWorker();
-      workers.push(w);
-      return w;
-    },
-    init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
+  const t = fakeClient(FakeWorker, {
     onEngine: (s) => engine.push(s),
     onResult: (r) => results.push(r),
     solveTimeoutMs: 1000,
     startTimeoutMs: 5000,
   });
-  const worker = () => workers.at(-1)!;
-  const ready = () => worker().emit({ type: "ready", versions: { numpy: "2.4.3" }, startMs: 10, fromSnapshot: false });
-  return { client, workers, worker, engine, results, ready };
+  return { ...t, engine, results, ready: () => t.ready({ numpy: "2.4.3" }) };
 }
 
 beforeEach(() => vi.useFakeTimers());

@@ -1,4 +1,5 @@
 // A stand-in for the solver's Web Worker: records what the client sent; a test answers by hand.
+import { SolverClient, type SolverClientOptions } from "../../web/src/solver/client";
 import type { FromWorker, ToWorker, WorkerLike } from "../../web/src/solver/protocol";
 import { DEFAULT_SCENE, type Scene } from "../../web/src/state/scene";
 
@@ -30,3 +31,25 @@ export class FakeWorker implements WorkerLike {
 
 /** A scene that differs from the default by P's x, so tests can tell scenes apart. */
 export const at = (x: number): Scene => ({ ...DEFAULT_SCENE, P: [x, 0, 1] });
+
+/**
+ * A client whose every worker is a new `Fake` (the last one is `worker()`); `options` add to or
+ * replace the defaults. `ready()` lets the current worker say Python has started.
+ */
+export function fakeClient<W extends FakeWorker>(Fake: new () => W, options: Partial<SolverClientOptions> = {}) {
+  const workers: W[] = [];
+  const client = new SolverClient({
+    createWorker: () => {
+      workers.push(new Fake());
+      return workers.at(-1)!;
+    },
+    init: { type: "init", indexURL: "http://x/pyodide/", sources: [] },
+    onEngine: () => {},
+    onResult: () => {},
+    ...options,
+  });
+  const worker = () => workers.at(-1)!;
+  const ready = (versions: Record<string, string> = {}) =>
+    worker().emit({ type: "ready", versions, startMs: 1, fromSnapshot: false });
+  return { client, workers, worker, ready };
+}

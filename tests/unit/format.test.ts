@@ -20,7 +20,8 @@ describe("formatNumber", () => {
 
   it("formats vectors and TeX", () => {
     expect(formatVec([1, 0.25, -3])).toBe("(1, 0.25, -3)");
-    expect(texNumber(2.5e-7)).toBe("2.5{\\times}10^{-7}");
+    expect(texNumber(2.5e-7)).toBe("\\text{2.5×10⁻⁷}"); // one run too: no new markup
+    expect(texNumber(-1.25e12)).toBe("\\text{−1.25×10¹²}");
     expect(texNumber(null)).toBe("\\text{—}");
     expect(texNumber(-0.325)).toBe("\\text{−0.325}"); // one run whatever the sign (patched in place)
     expect(texNumber(12)).toBe("\\text{12}");

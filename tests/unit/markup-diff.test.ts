@@ -45,8 +45,7 @@ describe("textDiff", () => {
       ),
     );
 
-  it("refuses when the structure changed (a number gets an exponent, a column a colour)", () => {
-    expect(textDiff(M(1.5), M(1.5e-9))).toBeNull();
+  it("refuses when the structure changed (a column gets a colour)", () => {
     expect(textDiff(M(1.5), M(1.5, ["r"]))).toBeNull();
     expect(textDiff("", M(1.5))).toBeNull();
   });
@@ -54,6 +53,12 @@ describe("textDiff", () => {
   it("lets a number change sign in place (texNumber writes it as one text run)", () => {
     const changes = textDiff(M(1.5), M(-1.5));
     expect(changes?.texts.map(([, text]) => text).filter((t) => t === "−1.5")).toHaveLength(2);
+  });
+
+  it("lets a number cross into ×10ᵏ notation and back in place", () => {
+    const tiny = textDiff(M(1.5), M(-1.5e-9));
+    expect(tiny?.texts.map(([, text]) => text).filter((t) => t === "−1.5×10⁻⁹")).toHaveLength(2);
+    expect(textDiff(M(1.5e-9), M(123456))?.texts.map(([, text]) => text)).toContain("1.235×10⁵");
   });
 
   it("reports no changes for identical markup, and counts the runs the DOM will hold", () => {

@@ -118,7 +118,7 @@ describe("panels TeX builders", () => {
 
   it("folds −0 and uses ×10^k for tiny and huge numbers", () => {
     expect(texColumn([-0, 1.5e-7, 123456])).toBe(
-      `\\begin{bmatrix} ${T("0")} \\\\ 1.5{\\times}10^{-7} \\\\ 1.235{\\times}10^{5} \\end{bmatrix}`,
+      `\\begin{bmatrix} ${T("0")} \\\\ ${T("1.5×10⁻⁷")} \\\\ ${T("1.235×10⁵")} \\end{bmatrix}`,
     );
     expect(texTuple([2, 0, -1])).toBe(`(${T("2")},\\, ${T("0")},\\, ${T("-1")})`);
   });
@@ -140,7 +140,7 @@ describe("panels TeX builders", () => {
       `^{-1} = \\begin{bmatrix} ${T("0")} & ${T("0")} & ${T("1")} \\\\ ${T("0.5")} & ${T("0")} & ${T("0.05")}`,
     );
     expect(texInverse(parallel)).toContain("\\text{does not exist: } \\det = 0");
-    expect(texInverse({ inverse: null, det: 1e-18 })).toContain("\\det = 1{\\times}10^{-18} \\approx 0");
+    expect(texInverse({ inverse: null, det: 1e-18 })).toContain("\\det = \\text{1×10⁻¹⁸} \\approx 0");
   });
 
   it("gives det = −r · n, and the condition number only when Python sent one", () => {

@@ -22,16 +22,32 @@ function trimZeros(s: string): string {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
 }
 
+const SUPERSCRIPT: Record<string, string> = {
+  "-": "⁻",
+  "0": "⁰",
+  "1": "¹",
+  "2": "²",
+  "3": "³",
+  "4": "⁴",
+  "5": "⁵",
+  "6": "⁶",
+  "7": "⁷",
+  "8": "⁸",
+  "9": "⁹",
+};
+
 /**
- * The same number for KaTeX: ×10^k instead of e-notation. A plain number is one text run with a
- * true minus (−), so its sign can change without changing KaTeX's markup: a drag then rewrites
- * the digits in place (panels/katex-block.ts) instead of rebuilding the equation.
+ * The same number for KaTeX. Every number is one text run with a true minus (−) and, for very
+ * large or small ones, ×10 with a superscript exponent (×10⁻⁷) in the same run: its sign, digits
+ * and notation then change without changing KaTeX's markup, so a drag rewrites the text in place
+ * (ui/katex-block.ts) instead of rebuilding the equation.
  */
 export function texNumber(x: number | null | undefined, digits = 4): string {
   const s = formatNumber(x, digits);
   if (s === "—") return "\\text{—}";
   const m = /^(-?[\d.]+)e(-?\d+)$/.exec(s);
-  return m ? `${m[1]}{\\times}10^{${m[2]}}` : `\\text{${s.replace("-", "−")}}`;
+  const shown = m ? `${m[1]}×10${[...(m[2] ?? "")].map((c) => SUPERSCRIPT[c]).join("")}` : s;
+  return `\\text{${shown.replace("-", "−")}}`;
 }
 
 /** A vector as "(x, y, z)" for plain text and screen readers. */
