@@ -1,6 +1,7 @@
 // dist/ on a static host set up as README's "Hosting it" says (scripts/serve-hosted.mjs: a
 // sub-path, the precompressed files, the headers of public/_headers), and two real deployments
-// one after the other: builds "a" and "b" (scripts/build-version.mjs), differing in every chunk.
+// one after the other: dist/ itself (the build npm test made, "a") and build "b"
+// (scripts/build-version.mjs), which differs in every chunk and says its name in a <meta>.
 // The service worker runs here (the other specs block it), so these tests are slow.
 import { expect, test, type Page } from "./test";
 import { spawnSync } from "node:child_process";
@@ -9,26 +10,27 @@ import { expectPythonMatches, settledScene } from "./app";
 import { serveHosted } from "../../scripts/serve-hosted.mjs";
 
 const PREFIX = "/course/raytri-lab/";
-const BUILDS = { a: ".builds/a", b: ".builds/b" };
+const BUILDS = { a: "dist", b: ".builds/b" };
+// One worker runs this file in order: two workers building "b" at once would trip Vite's lock.
+test.describe.configure({ mode: "default" });
 const SHOTS = ".builds/shots";
 
-/** Builds `id` unless a build newer than dist/ is there (npm test builds dist/ first). */
-function build(id: keyof typeof BUILDS): void {
-  const index = `${BUILDS[id]}/index.html`;
+/** Builds "b" unless a build newer than dist/ is there (npm test builds dist/ first). */
+function buildB(): void {
+  const index = `${BUILDS.b}/index.html`;
   if (
     existsSync(index) &&
     existsSync("dist/index.html") &&
     statSync(index).mtimeMs > statSync("dist/index.html").mtimeMs
   )
     return;
-  const result = spawnSync(process.execPath, ["scripts/build-version.mjs", id, BUILDS[id]], { stdio: "inherit" });
+  const result = spawnSync(process.execPath, ["scripts/build-version.mjs", "b", BUILDS.b], { stdio: "inherit" });
   expect(result.status).toBe(0);
 }
 
 test.beforeAll(() => {
   test.setTimeout(300_000);
-  build("a");
-  build("b");
+  buildB();
 });
 
 let server: Awaited<ReturnType<typeof serveHosted>>;
@@ -37,7 +39,11 @@ test.beforeEach(async () => {
 });
 test.afterEach(async () => server.close());
 
-const buildOf = (page: Page) => page.locator('meta[name="raytri-build"]').getAttribute("content");
+/** "a" for dist/ (a plain build has no marker), else the marker's name. */
+const buildOf = async (page: Page) =>
+  (await page.locator('meta[name="raytri-build"]').count())
+    ? await page.locator('meta[name="raytri-build"]').getAttribute("content")
+    : "a";
 
 async function open(page: Page, hash = ""): Promise<string[]> {
   const errors: string[] = [];
