@@ -52,6 +52,9 @@ const until = (page, fn) =>
   page.waitForFunction(fn, undefined, { polling: "raf", timeout: 120_000 }).then((h) => h.jsonValue());
 const ANSWERED = () => document.querySelector('[data-testid="verdict"][data-current="true"]') && performance.now();
 const DRAGGABLE = () => window.__raytri?.view?.screenPosition("v2") && performance.now();
+/** After DRAGGABLE: when the page next runs a task after a frame (the view's first frame drawn),
+ * i.e. when a press on a handle would be handled. */
+const AFTER_FRAME = () => new Promise((done) => requestAnimationFrame(() => setTimeout(() => done(performance.now()))));
 
 async function floorLoad() {
   const context = await browser.newContext({ viewport });
@@ -95,13 +98,15 @@ async function appLoads({ plain = false, fetched = null } = {}) {
   if (plain) await context.route("**/numpy-snapshot.json", (route) => route.fulfill({ status: 404 }));
   const files = recordFetches(context);
   const page = await context.newPage();
-  await page.goto(server.url);
-  const interactive = await until(page, DRAGGABLE);
+  // Polled from the first byte on: "load" waits for the KaTeX fonts, long after the view is up.
+  await page.goto(server.url, { waitUntil: "commit" });
+  await until(page, DRAGGABLE);
+  const interactive = await page.evaluate(AFTER_FRAME);
   const cold = await until(page, ANSWERED);
   const startMs = await page.evaluate(() => window.__raytri.store.engine.value.startMs);
   const coldStart = await workerStart(page);
   const second = await context.newPage();
-  await second.goto(server.url);
+  await second.goto(server.url, { waitUntil: "commit" });
   const warm = await until(second, ANSWERED);
   const warmStart = await workerStart(second);
   if (fetched) for (const [k, v] of files) fetched.set(k, v);

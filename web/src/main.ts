@@ -21,6 +21,7 @@ import { mountWelcome } from "./lesson/welcome";
 import { hooksWanted, installHooks, type Hooks } from "./debug/hooks";
 import { webglAvailable } from "./view/webgl";
 import type { ViewHandle } from "./view";
+import { afterNextPaint, yieldToInput } from "./ui/yield";
 
 // For public/startup-check.js: the module runs (it warns when a sandbox refuses it).
 document.documentElement.setAttribute("data-app-started", "");
@@ -87,6 +88,9 @@ async function mountAnyView(stage: HTMLElement): Promise<ViewHandle> {
 const view = await mountAnyView(byId("stage"));
 hooks?.add({ view });
 void gradeBook?.then((book) => hooks?.add({ gradeBook: book }));
+// The scene is drawn and can be dragged before the panels are built: each part below is its
+// own task, so a pointer press waits for one part at most, never for all of them.
+await afterNextPaint();
 
 const { mountPanels } = await panelsChunk;
 mountPanels(
@@ -99,6 +103,7 @@ mountPanels(
   store,
   { onRetry: () => solver?.restart() },
 );
+await yieldToInput();
 const { mountLesson } = await lessonChunk;
 const lesson = mountLesson(
   {
@@ -119,7 +124,9 @@ const lesson = mountLesson(
 );
 hooks?.add({ python: lesson.python });
 mountWelcome(byId("welcome"), store, actions);
+await yieldToInput();
 const { mountSolidPanel } = await solidChunk;
 mountSolidPanel(byId("solid-panel"), store, actions, solid, byId("stage"));
+await yieldToInput();
 const { mountToolbar } = await toolbarChunk;
 mountToolbar(byId("toolbar"), store, actions, view);
