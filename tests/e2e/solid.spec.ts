@@ -189,6 +189,19 @@ test("the voxel grid sliced by its slider: fewer cells drawn, and all again at t
   await expect.poll(drawn).toBe(4096);
 });
 
+test("on a software rasteriser a grid of more than 20,000 cells is drawn as its shell", async ({ page }) => {
+  await openApp(page, "#mode=solid&mesh=cube");
+  await expect.poll(() => meshFaces(page)).toMatchObject({ name: "cube" });
+  expect(await page.evaluate(() => (window as unknown as Hooks).__raytri.view.quality.software)).toBe(true);
+  await page.getByText("Voxelize", { exact: true }).first().click();
+  await page.getByTestId("voxel-n").fill("32");
+  await page.getByTestId("voxelize").click();
+  // Every cell of the cube's own box is inside; only those with a face outside are drawn.
+  await expect(page.getByTestId("voxel-status")).toContainText("32,768 cells inside", { timeout: 60_000 });
+  const drawn = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
+  expect(await drawn()).toBe(32 ** 3 - 30 ** 3);
+});
+
 test("voxelizing runs in slabs: progress shows, Cancel stops it and keeps the grid before", async ({ page }) => {
   await openApp(page, "#mode=solid&mesh=bunny");
   await expect.poll(() => meshFaces(page), { timeout: 60_000 }).toMatchObject({ name: "bunny" });

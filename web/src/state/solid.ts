@@ -145,6 +145,11 @@ export const voxelFilled = (grid: VoxelGrid, i: number, j: number, k: number): b
 
 /** Above this many filled cells only the grid's outer shell is drawn (and the cut layer). */
 export const ALL_CELLS_UP_TO = 300_000;
+/**
+ * The same on a software rasteriser, where every box's 12 triangles cost CPU time in every
+ * frame (137,000 boxes of a sphere at 64³ took 6 s a frame on SwiftShader).
+ */
+export const ALL_CELLS_UP_TO_SOFTWARE = 20_000;
 
 /** The cells to draw, ordered by z layer, so a slice below layer k is the first start[k] of them. */
 export interface VoxelLayers {

@@ -27,6 +27,7 @@ import { FanView } from "./fan";
 import { mountFanLegend } from "./fan-legend";
 import { drawFaceLimit } from "./simplify-math";
 import { SolidView } from "./solid";
+import { ALL_CELLS_UP_TO, ALL_CELLS_UP_TO_SOFTWARE } from "../state/solid";
 import { ConstructionView, type BuiltArrow } from "./construction";
 import { AxesView } from "./axes";
 import { PlaneView, type PlaneGeometry } from "./plane";
@@ -109,6 +110,7 @@ export function mountView(
   stage.scene.add(distance.group, regions.group);
   const solid = new SolidView({
     faceLimit: drawFaceLimit(stage.quality.software),
+    cellLimit: stage.quality.software ? ALL_CELLS_UP_TO_SOFTWARE : ALL_CELLS_UP_TO,
     noteRoot: stage.root,
     redraw: () => stage.requestRender(),
   });

@@ -49,6 +49,8 @@ const BEHIND_OPACITY = 0.3;
 export interface SolidViewOptions {
   /** The most faces drawn as they are; a larger mesh is drawn from a simplified copy. */
   faceLimit: number;
+  /** The most filled cells drawn one by one; a fuller grid is drawn as its shell. */
+  cellLimit: number;
   /** Where the line saying a copy is drawn goes (the stage's overlay). */
   noteRoot: HTMLElement;
   /** Asks for a frame: a copy arrives between frames. */
@@ -253,7 +255,7 @@ export class SolidView {
       this.shownGrid = grid;
       this.removeVoxels();
       if (grid && grid.filled > 0) {
-        this.layers = voxelLayers(grid);
+        this.layers = voxelLayers(grid, this.options.cellLimit);
         this.voxels = this.instances(grid, this.layers.cells, "voxels");
         this.group.add(this.voxels);
       }
