@@ -21,7 +21,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "py"))
 
-from raytri import mesh, shapes  # noqa: E402
+from raytri import mesh, shapes
 
 
 def timed(call, repeat: int = 1):

@@ -6,6 +6,6 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 bash scripts/setup-python.sh
-.venv/bin/ruff check py tests/py
-.venv/bin/ruff format --check py tests/py
+.venv/bin/ruff check py tests/py scripts
+.venv/bin/ruff format --check py tests/py scripts
 .venv/bin/python -m pytest -q tests/py "$@"
