@@ -9,7 +9,8 @@ export const SUBPATH_URL = `http://127.0.0.1:${SUBPATH_PORT}/course/raytri-lab/`
 
 export default defineConfig({
   testDir: "tests/e2e",
-  timeout: 60_000,
+  // Generous: on a loaded 2-core machine a page test with a Python restart takes 30–40 s.
+  timeout: 120_000,
   expect: { timeout: 30_000 },
   fullyParallel: true,
   workers: 2,

@@ -74,7 +74,7 @@ function expectIntact(state: Awaited<ReturnType<typeof inspect>>, hash: string):
 }
 
 test("300 malformed hashes: never blank, no uncaught error, no injected markup", async ({ page }) => {
-  test.setTimeout(240_000);
+  test.setTimeout(480_000); // about 190 s on a loaded 2-core machine
   const hashes = malformedHashes(300);
   expect(new Set(hashes).size).toBeGreaterThan(290);
   await openApp(page);
