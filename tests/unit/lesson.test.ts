@@ -3,12 +3,13 @@
 import { describe, expect, it } from "vitest";
 import { STEPS, clampStep, texInsideTest } from "../../web/src/lesson/steps";
 import { UV_MAX, UV_MIN, moveAlongPlane, svgToUv, uvToSvg } from "../../web/src/panels/uv-math";
-import { expectedGuess, explainingStep, pickScene } from "../../web/src/lesson/exercise-pick";
+import { expectedGuess, explainingStep, pickScene, sceneFor } from "../../web/src/lesson/exercise-pick";
 import { CASES, caseHash } from "../../web/src/cases/cases";
 import { parseHash } from "../../web/src/state/hash";
 import { slerp } from "../../web/src/lesson/camera-tween";
 import { STEP_LIST, type StepId } from "../../web/src/state/steps";
 import { heldBack, revealCss } from "../../web/src/lesson/reveal";
+import { DEFAULT_SCENE } from "../../web/src/state/scene";
 
 const byId = (id: StepId) => STEPS.find((s) => s.id === id)!;
 
@@ -131,6 +132,18 @@ describe("exercise", () => {
     for (const name of ["vertex-hit", "edge-hit", "parallel", "in-plane", "degenerate", "behind", "random"])
       expect(seen).toContain(name);
     expect(seen).not.toContain("distance-face"); // the exercise asks about rays only
+  });
+
+  it("never deals the scene already on screen (the default scene is also the clean-hit case)", () => {
+    const fixed = CASES.filter((c) => c.mode === "ray");
+    const clean = fixed.findIndex((c) => c.name === "clean-hit");
+    expect(fixed[clean]!.scene).toEqual(DEFAULT_SCENE);
+    // First draws pick the fixed cases and clean-hit among them; the next ones another case.
+    const draws = [0.1, (clean + 0.5) / fixed.length, 0.1, (clean + 1.5) / fixed.length];
+    const rng = () => draws.shift() ?? 0.5;
+    expect(sceneFor({ cases: null }, 0, rng, DEFAULT_SCENE)).toEqual(fixed[clean + 1]!.scene);
+    // A teacher's chosen set is dealt as chosen, even when it repeats the scene on screen.
+    expect(sceneFor({ cases: ["clean-hit"] }, 0, Math.random, DEFAULT_SCENE)).toEqual(DEFAULT_SCENE);
   });
 
   it("varies the triangle, not only (0,0,0), (2,0,0), (0,2,0)", () => {

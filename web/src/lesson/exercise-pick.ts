@@ -2,7 +2,7 @@
 // an edge, α < 0, parallel, in the plane, degenerate, nearly parallel) and random scenes around
 // the default triangle, so boundary and parallel cases come up, not only easy ones. Pure.
 import { CASES } from "../cases/cases";
-import type { Scene, Vec3 } from "../state/scene";
+import { sameScene, type Scene, type Vec3 } from "../state/scene";
 import type { Intersection } from "../state/result";
 import type { Settings } from "../state/settings";
 import { stepIndex } from "../state/steps";
@@ -11,11 +11,21 @@ export { expectedGuess, type Guess } from "../state/exercise";
 
 /**
  * The scene of question `asked + 1`: the chosen cases in turn (cases=…, round again if the set is
- * longer than the list), else a random one.
+ * longer than the list), else a random one other than `shown` (the scene on screen: a question
+ * that is the scene the student already sees would change nothing, and give the answer away).
  */
-export function sceneFor(settings: Pick<Settings, "cases">, asked: number, random: () => number = Math.random): Scene {
+export function sceneFor(
+  settings: Pick<Settings, "cases">,
+  asked: number,
+  random: () => number = Math.random,
+  shown: Scene | null = null,
+): Scene {
   const chosen = settings.cases;
-  if (!chosen || chosen.length === 0) return pickScene(random);
+  if (!chosen || chosen.length === 0) {
+    let scene = pickScene(random);
+    while (shown && sameScene(scene, shown)) scene = pickScene(random);
+    return scene;
+  }
   const name = chosen[asked % chosen.length];
   return CASES.find((c) => c.name === name)?.scene ?? pickScene(random);
 }

@@ -100,7 +100,8 @@ export function mountExercise(root: HTMLElement, store: Store, actions: Actions,
   function ask(): void {
     pending = null;
     if (gradeOf(store.exercise.peek(), store.settings.peek()).done) return stop();
-    if (!actions.dealExercise(sceneFor(store.settings.peek(), store.exercise.peek().asked)).ok) return; // a page that locks handles: the notice says why
+    const next = sceneFor(store.settings.peek(), store.exercise.peek().asked, Math.random, store.scene.peek());
+    if (!actions.dealExercise(next).ok) return; // a page that locks handles: the notice says why
     active.value = true;
     asking = true;
     view.showAnswer(false);
