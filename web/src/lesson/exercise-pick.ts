@@ -23,7 +23,8 @@ export function sceneFor(
   const chosen = settings.cases;
   if (!chosen || chosen.length === 0) {
     let scene = pickScene(random);
-    while (shown && sameScene(scene, shown)) scene = pickScene(random);
+    // A few more draws at most: an injected random that repeats itself must not hang the page.
+    for (let tries = 0; tries < 8 && shown && sameScene(scene, shown); tries++) scene = pickScene(random);
     return scene;
   }
   const name = chosen[asked % chosen.length];
