@@ -18,6 +18,7 @@ export async function benchSolid(page, url) {
   await page.reload();
   await page.waitForFunction(() => window.__raytri.store.solid.value.crossings, undefined, { timeout: 120_000 });
   const crossingsMs = [];
+  const closestMs = [];
   for (let i = 0; i < 30; i++) {
     const P = [-0.05 + 0.004 * i, 0.1, 0.01 * (i % 7)];
     await page.evaluate((P) => window.__raytri.actions.setScene({ P }), P);
@@ -25,6 +26,10 @@ export async function benchSolid(page, url) {
       timeout: 60_000,
     });
     crossingsMs.push(await page.evaluate(() => window.__raytri.store.solid.value.crossings.seconds * 1000));
+    await page.waitForFunction((x) => window.__raytri.store.solid.value.closest?.P[0] === x, P[0], {
+      timeout: 60_000,
+    });
+    closestMs.push(await page.evaluate(() => window.__raytri.store.solid.value.closest.seconds * 1000));
   }
   await page.getByText("Voxelize", { exact: true }).first().click();
   const voxels = {};
@@ -65,6 +70,7 @@ export async function benchSolid(page, url) {
   const big = await voxelize(page, 64);
   return {
     bunny_crossings_ms: Number(median(crossingsMs).toFixed(2)),
+    bunny_closest_ms: Number(median(closestMs).toFixed(2)),
     voxelize_128_ms: voxels[128].wall,
     voxelize_128_python_ms: voxels[128].python,
     voxelize_256_ms: voxels[256].wall,
@@ -99,6 +105,11 @@ export function solidRows(f) {
       "bunny_crossings_ms",
       f.bunny_crossings_ms,
       "solid mode: crossings of the ray with the bunny (3,674 triangles), Python in the worker (median of 30 positions of P)",
+    ],
+    [
+      "bunny_closest_ms",
+      f.bunny_closest_ms,
+      "the same positions: the nearest point of the bunny to P and its signed distance, Python in the worker",
     ],
     [
       "voxelize_128_ms",

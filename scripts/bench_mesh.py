@@ -79,6 +79,9 @@ def main() -> None:
     for run in range(args.runs):
         print(f"run {run + 1} of {args.runs} …", file=sys.stderr)
         record("crossings_bunny", *per_call(lambda: mesh.crossings(P, r, V, F), 300))
+        kept = mesh.Mesh(V, F)
+        record("crossings_bunny_kept", *per_call(lambda k=kept: k.crossings(P, r), 300))
+        record("closest_bunny_kept", *per_call(lambda k=kept: k.closest_point(P), 300))
         inside, wall, cpu = timed(lambda: mesh.contains(points, V, F))
         record("contains_bunny_20000", wall, cpu)
         _, wall, cpu = timed(lambda: mesh.voxelize(V, F, (128, 128, 128)))
@@ -107,7 +110,9 @@ def main() -> None:
         walls = [w for w, _ in values]
         cpus = [c for _, c in values]
         rows[name] = {"wall_s": walls, "cpu_s": cpus}
-        unit, scale = ("ms", 1e3) if name.startswith("crossings") else ("s", 1.0)
+        unit, scale = (
+            ("ms", 1e3) if name.startswith(("crossings", "closest")) else ("s", 1.0)
+        )
         print(
             f"{name:28s} wall {fmt(walls, scale)} {unit}   cpu {fmt(cpus, scale)} {unit}"
         )

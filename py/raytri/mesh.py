@@ -70,6 +70,8 @@ _ERR3 = (7.0 + 56.0 * _EPS) * _EPS
 _TINY = 1e-200
 # Pairs (point or column, triangle) handled per numpy batch, to bound memory.
 _BATCH = 1 << 20
+# Up to this many (point, triangle) pairs, contains pairs them all instead of building a grid.
+_FEW_PAIRS = 4096
 
 
 # --------------------------------------------------------------------------------------
@@ -424,8 +426,14 @@ def _point_pairs(P: np.ndarray, tris: _Triangles):
     is paired with the triangles of its cell. Cell indices are a monotone function of the
     coordinate, so a point in a triangle's box is in one of the box's cells.
     """
-    lo, hi = tris.lo.min(axis=0), tris.hi.max(axis=0)
     m = len(tris.s)
+    if len(P) * m <= _FEW_PAIRS:
+        # Few enough to pair every point with every triangle (a grid costs more to build).
+        p, t = np.repeat(np.arange(len(P)), m), np.tile(np.arange(m), len(P))
+        keep = np.all((P[p, :2] >= tris.lo[t, :2]) & (P[p, :2] <= tris.hi[t, :2]), axis=1)
+        yield p[keep], t[keep]
+        return
+    lo, hi = tris.lo.min(axis=0), tris.hi.max(axis=0)
     inside_box = np.all((P[:, :2] >= lo[:2]) & (P[:, :2] <= hi[:2]), axis=1)
     candidates = np.flatnonzero(inside_box)
     if len(candidates) == 0:
@@ -852,26 +860,66 @@ def crossings(P: object, r: object, vertices: object, faces: object) -> Crossing
     >>> hits.naive_count, hits.count, hits.to_dict()["inside"]
     (2, 1, True)
     """
+    P, r = _line(P, r)
+    return Mesh(vertices, faces).crossings(P, r)
+
+
+def _line(P: object, r: object) -> tuple[np.ndarray, np.ndarray]:
+    """Check the line's P and r."""
     P, r = _point("P", P), _point("r", r)
     if not r.any():
         raise ValueError("r must be a non-zero direction")
-    vertices, faces = check_mesh(vertices, faces)
-    with np.errstate(all="ignore"):
-        return _crossings(P, r, vertices, faces)
+    return P, r
 
 
-def _crossings(P: np.ndarray, r: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> Crossings:
+class Mesh:
+    """A checked mesh for many queries: the corners of every face gathered once.
+
+    Dragging P asks the same mesh for its crossings and nearest point again and again; the
+    module's :func:`crossings` and :func:`closest_point` build a Mesh on every call, this
+    keeps one. Its arrays are read-only copies, so no caller can change it under a cache.
+
+    Parameters
+    ----------
+    vertices, faces : array_like
+        The mesh (see :func:`check_mesh`).
+    """
+
+    def __init__(self, vertices: object, faces: object) -> None:
+        self.vertices, self.faces = check_mesh(vertices, faces)
+        # corners[c, i]: coordinate i of corner c (v1, v2, v3) of every face, contiguous.
+        self.corners = np.ascontiguousarray(
+            np.stack([self.vertices.take(self.faces[:, c], axis=0).T for c in range(3)])
+        )
+        self.lo, self.hi = self.corners.min(axis=0), self.corners.max(axis=0)
+        self.scale = float(np.max(np.abs(self.vertices)))
+        for array in (self.vertices, self.faces, self.corners, self.lo, self.hi):
+            array.flags.writeable = False
+
+    def crossings(self, P: object, r: object) -> Crossings:
+        """:func:`crossings` of the line P + αr with this mesh."""
+        P, r = _line(P, r)
+        with np.errstate(all="ignore"):
+            return _crossings(P, r, self)
+
+    def closest_point(self, P: object) -> "MeshClosest":
+        """:func:`closest_point` of P on this mesh."""
+        P = _point("P", P)
+        with np.errstate(all="ignore"):
+            return _closest(P, self)
+
+
+def _crossings(P: np.ndarray, r: np.ndarray, mesh: Mesh) -> Crossings:
     """Do the work of :func:`crossings`."""
     # Only faces whose projected box holds the line can be crossed: the rest cost nothing more.
-    sel = np.flatnonzero(_near_line(P, r, vertices, faces))
+    sel = np.flatnonzero(_near_line(P, r, mesh))
     # The lecture's system [−r e12 e13][α u v]ᵀ = P − v1 for all of them at once, by its
     # inverse in closed form (Cramer's rule, det = det[−r e12 e13] = −r·n), on one
     # contiguous array per coordinate.
-    near = faces[sel]
-    cols = vertices.T
-    v1 = [cols[i][near[:, 0]] for i in range(3)]
-    e12 = [cols[i][near[:, 1]] - v1[i] for i in range(3)]
-    e13 = [cols[i][near[:, 2]] - v1[i] for i in range(3)]
+    corners = mesh.corners[:, :, sel]
+    v1 = list(corners[0])
+    e12 = [corners[1, i] - v1[i] for i in range(3)]
+    e13 = [corners[2, i] - v1[i] for i in range(3)]
     T = [P[i] - v1[i] for i in range(3)]
     n = _cross3(e12, e13)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -881,7 +929,7 @@ def _crossings(P: np.ndarray, r: np.ndarray, vertices: np.ndarray, faces: np.nda
         u_near = -(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) / det
         q = _cross3(e12, T)
         v_near = -(q[0] * r[0] + q[1] * r[1] + q[2] * r[2]) / det
-    a, b, c = (vertices[faces[sel, i]] for i in range(3))
+    a, b, c = (corners[i].T for i in range(3))
     A, B, C = a - P, b - P, c - P
     # The edge signs det[r, a − P, b − P] = (r × A)·B, and r·n, n·(P − v1), in float64
     # with their error bounds; only the undecided ones are redone exactly.
@@ -953,23 +1001,23 @@ def _on_triangles(a: np.ndarray, b: np.ndarray, c: np.ndarray, P: np.ndarray) ->
     return result
 
 
-def _near_line(P: np.ndarray, r: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+def _near_line(P: np.ndarray, r: np.ndarray, mesh: Mesh) -> np.ndarray:
     """Return the faces whose closed triangle the line P + αr might meet (a safe superset).
 
-    The vertices are projected along r onto the coordinate plane across r's largest
-    component; a face can meet the line only if its projected box holds the line's point,
-    here the origin. The margin exceeds the rounding of the projection.
+    The corners are projected along r onto the coordinate plane across r's largest
+    component, x_j − x_k r_j / r_k; a face can meet the line only if its projected box
+    holds the line's own projection. The margin exceeds the rounding of both.
     """
     k = int(np.argmax(np.abs(r)))
-    j1, j2 = (k + 1) % 3, (k + 2) % 3
-    X = vertices - P
-    margin = 1e-14 * float(np.max(np.abs(X))) + _TINY
-    near = np.ones(len(faces), dtype=bool)
-    for j in (j1, j2):
-        s = X[:, j] - X[:, k] * (r[j] / r[k])
-        s0, s1, s2 = s[faces[:, 0]], s[faces[:, 1]], s[faces[:, 2]]
-        near &= np.minimum(np.minimum(s0, s1), s2) <= margin
-        near &= np.maximum(np.maximum(s0, s1), s2) >= -margin
+    margin = 1e-14 * (mesh.scale + float(np.max(np.abs(P)))) + _TINY
+    near = None
+    for j in ((k + 1) % 3, (k + 2) % 3):
+        ratio = r[j] / r[k]
+        s0, s1, s2 = (mesh.corners[c, j] - mesh.corners[c, k] * ratio for c in range(3))
+        line = P[j] - P[k] * ratio
+        low = np.minimum(np.minimum(s0, s1), s2) <= line + margin
+        low &= np.maximum(np.maximum(s0, s1), s2) >= line - margin
+        near = low if near is None else near & low
     return near
 
 
@@ -1120,14 +1168,13 @@ def closest_point(P: object, vertices: object, faces: object) -> MeshClosest:
     ('face', (0.5, 0.5, 0.0), -0.25)
     """
     P = _point("P", P)
-    vertices, faces = check_mesh(vertices, faces)
-    with np.errstate(all="ignore"):
-        return _closest(P, vertices, faces)
+    return Mesh(vertices, faces).closest_point(P)
 
 
-def _closest(P: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> MeshClosest:
+def _closest(P: np.ndarray, mesh: Mesh) -> MeshClosest:
     """Do the work of :func:`closest_point`."""
-    a, b, c = (vertices[faces[:, i]] for i in range(3))
+    index = _closer_than_a_corner(P, mesh)
+    a, b, c = (mesh.corners[i][:, index].T for i in range(3))
     e12, e13 = b - a, c - a
     n = np.cross(e12, e13)
     length = np.linalg.norm(n, axis=1)
@@ -1158,15 +1205,20 @@ def _closest(P: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> MeshClos
         clamp = np.where(better, t, clamp)
         point = np.where(better[:, None], near, point)
     tri = int(np.argmin(best))
+    face_index = int(index[tri])
     if where[tri] == 0:
         region = "face"
     else:
         edge, start, stop = ends[where[tri] - 1]
         region = start if clamp[tri] == 0.0 else stop if clamp[tri] == 1.0 else edge
-    inside = bool(_contains(P[None, :], _prepare(vertices, faces), naive=False)[0])
+    # Only faces whose xy box holds P can meet its +z ray or hold P.
+    lo, hi = mesh.lo, mesh.hi
+    under = (lo[0] <= P[0]) & (lo[1] <= P[1]) & (hi[0] >= P[0]) & (hi[1] >= P[1])
+    below = _prepare(mesh.vertices, mesh.faces[under])
+    inside = len(below.s) > 0 and bool(_contains(P[None, :], below, naive=False)[0])
     distance = float(best[tri])
     return MeshClosest(
-        triangle=tri,
+        triangle=face_index,
         point=tuple(float(x) + 0.0 for x in point[tri]),
         distance=distance,
         signed_distance=-distance if inside else distance,
@@ -1176,6 +1228,22 @@ def _closest(P: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> MeshClos
         u=None if flat[tri] else float(u[tri]) + 0.0,
         v=None if flat[tri] else float(v[tri]) + 0.0,
     )
+
+
+def _closer_than_a_corner(P: np.ndarray, mesh: Mesh) -> np.ndarray:
+    """Return, in order, the faces whose bounding box is about as near to P as the nearest v1.
+
+    The nearest face is among them: its distance is at most the nearest v1's, and no face
+    is nearer than its box. The margin dwarfs the rounding of both distances.
+    """
+    box = 0.0
+    corner = 0.0
+    for i in range(3):
+        gap = np.maximum(np.maximum(mesh.lo[i] - P[i], P[i] - mesh.hi[i]), 0.0)
+        box = box + gap * gap
+        d = mesh.corners[0, i] - P[i]
+        corner = corner + d * d
+    return np.flatnonzero(box <= np.min(corner) * (1 + 1e-9) + _TINY)
 
 
 # --------------------------------------------------------------------------------------

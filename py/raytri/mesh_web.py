@@ -81,9 +81,10 @@ def _json(text: object, what: str) -> dict:
 
 def _keep(name: str, vertices: object, faces: object, started: float) -> str:
     """Check and store a mesh; answer its summary."""
-    vertices, faces = mesh.check_mesh(vertices, faces)
+    solid = mesh.Mesh(vertices, faces)
+    vertices, faces = solid.vertices, solid.faces
     _state.clear()
-    _state.update(name=name, vertices=vertices, faces=faces)
+    _state.update(name=name, vertices=vertices, faces=faces, mesh=solid)
     lo, hi = mesh.default_bounds(vertices, faces)
     return json.dumps(
         {
@@ -103,6 +104,12 @@ def _current() -> tuple[np.ndarray, np.ndarray]:
     if "vertices" not in _state:
         raise ValueError("no mesh is loaded: call load_stl, load_builtin or load_json first")
     return _state["vertices"], _state["faces"]
+
+
+def _current_mesh() -> mesh.Mesh:
+    """Return the current mesh for repeated queries (see :class:`raytri.mesh.Mesh`)."""
+    _current()
+    return _state["mesh"]
 
 
 def load_stl(data: object) -> str:
@@ -159,8 +166,7 @@ def crossings(scene_json: object) -> str:
         missing = [key for key in ("P", "r") if key not in scene]
         if missing:
             raise ValueError(f"missing {', '.join(missing)} in the scene")
-        vertices, faces = _current()
-        answer = mesh.crossings(scene["P"], scene["r"], vertices, faces).to_dict()
+        answer = _current_mesh().crossings(scene["P"], scene["r"]).to_dict()
         answer = {"ok": True, **answer, "seconds": time.perf_counter() - started}
         return json.dumps(answer, allow_nan=False)
     except Exception as error:  # noqa: BLE001
@@ -269,8 +275,7 @@ def closest(point_json: object) -> str:
         request = _json(point_json, "the request")
         if "P" not in request:
             raise ValueError("missing P in the request")
-        vertices, faces = _current()
-        answer = mesh.closest_point(request["P"], vertices, faces).to_dict()
+        answer = _current_mesh().closest_point(request["P"]).to_dict()
         answer = {"ok": True, **answer, "seconds": time.perf_counter() - started}
         return json.dumps(answer, allow_nan=False)
     except Exception as error:  # noqa: BLE001

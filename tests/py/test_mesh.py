@@ -9,9 +9,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import raytri
 from raytri import mesh, shapes
 from raytri.mesh import cell_centres, closest_point, contains, crossings, is_closed, voxelize
-from test_mesh_reference import bunny, winding_number
+from test_mesh_reference import bunny, distance_to_faces, winding_number
 
 # The lattice of the exact tests: integer and half-integer points around the meshes.
 STEP = 0.5
@@ -449,6 +450,43 @@ def test_closest_point_regions_and_dict():
         "u",
         "v",
     }
+
+
+MESHES = {"bunny": bunny, "torus": shapes.torus, "l-prism": shapes.l_prism}
+
+
+@pytest.mark.parametrize("far", [1.0, 1e-3, 30.0])
+@pytest.mark.parametrize("name", sorted(MESHES))
+def test_closest_point_is_the_nearest_of_every_face(name, far):
+    """The pruned search finds the nearest of all faces, each measured independently."""
+    V, F = (np.asarray(x) for x in MESHES[name]())
+    centre, size = V.mean(axis=0), np.ptp(V, axis=0).max()
+    P = centre + far * size * np.random.default_rng(3).uniform(-1, 1, (60, 3))
+    kept = mesh.Mesh(V, F)
+    for p in P:
+        near = kept.closest_point(p)
+        assert near.distance == pytest.approx(distance_to_faces(p, V, F).min(), rel=1e-9)
+        own = raytri.closest_point(p, *V[F[near.triangle]])
+        assert own.distance == pytest.approx(near.distance, rel=1e-9)
+
+
+def test_a_mesh_kept_for_many_queries_is_a_read_only_copy():
+    V, F = shapes.split_cube(1)
+    kept = mesh.Mesh(V, F)
+    V[:] = 7.0  # the caller's arrays change; the kept mesh does not
+    assert kept.crossings([0.5, 0.5, 0.5], [0, 0, 1]).to_dict()["inside"]
+    assert kept.closest_point([0.5, 0.5, 0.25]).distance == 0.25
+    for array in (kept.vertices, kept.faces, kept.corners):
+        with pytest.raises(ValueError, match="read-only"):
+            array[0] = 0
+
+
+def test_contains_pairs_few_points_directly_and_many_by_grid_alike():
+    V, F = bunny()
+    P = np.random.default_rng(5).uniform(-0.1, 0.1, (300, 3)) + V.mean(axis=0)
+    one_by_one = [contains(p[None], V, F)[0] for p in P]  # below _FEW_PAIRS: no grid
+    assert len(F) <= mesh._FEW_PAIRS < len(P) * len(F)
+    assert contains(P, V, F).tolist() == one_by_one
 
 
 def test_docstring_examples():

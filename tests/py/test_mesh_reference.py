@@ -31,6 +31,43 @@ def winding_number(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) 
     return total
 
 
+def distance_to_faces(point: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Return the distance from one point to every face, by Ericson's Voronoi regions.
+
+    The nearest point is a corner, a point on an edge or the projection onto the plane,
+    whichever region of the triangle the point's projection falls in (Real-Time Collision
+    Detection, 5.1.5); all faces at once, no pruning.
+    """
+    a, b, c = (vertices[faces[:, i]] for i in range(3))
+    ab, ac, ap = b - a, c - a, point - a
+    dot = lambda x, y: np.einsum("mi,mi->m", x, y)  # noqa: E731
+    d1, d2 = dot(ab, ap), dot(ac, ap)
+    bp, cp = point - b, point - c
+    d3, d4, d5, d6 = dot(ab, bp), dot(ac, bp), dot(ab, cp), dot(ac, cp)
+    va, vb, vc = d3 * d6 - d5 * d4, d5 * d2 - d1 * d6, d1 * d4 - d3 * d2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        denom = va + vb + vc
+        v, w = vb / denom, vc / denom
+        nearest = a + v[:, None] * ab + w[:, None] * ac
+        regions = [
+            ((d1 <= 0) & (d2 <= 0), a),
+            ((d3 >= 0) & (d4 <= d3), b),
+            ((d6 >= 0) & (d5 <= d6), c),
+            ((vc <= 0) & (d1 >= 0) & (d3 <= 0), a + (d1 / (d1 - d3))[:, None] * ab),
+            ((vb <= 0) & (d2 >= 0) & (d6 <= 0), a + (d2 / (d2 - d6))[:, None] * ac),
+            (
+                (va <= 0) & (d4 - d3 >= 0) & (d5 - d6 >= 0),
+                b + ((d4 - d3) / ((d4 - d3) + (d5 - d6)))[:, None] * (c - b),
+            ),
+        ]
+    done = np.zeros(len(faces), dtype=bool)
+    for where, q in regions:
+        use = where & ~done
+        nearest[use] = q[use]
+        done |= use
+    return np.linalg.norm(point - nearest, axis=1)
+
+
 def bunny() -> tuple[np.ndarray, np.ndarray]:
     """Return the Stanford bunny from the npm package, or skip the test without it."""
     if not BUNNY.exists():
