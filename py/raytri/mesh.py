@@ -285,6 +285,13 @@ def _prepare(vertices: np.ndarray, faces: np.ndarray, select=None) -> _Triangles
     if select is not None:
         keep = np.flatnonzero(select(lo, hi))
         a, b, c, lo, hi = (x[keep] for x in (a, b, c, lo, hi))
+    return _prepared(a, b, c, lo, hi)
+
+
+def _prepared(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray, hi: np.ndarray
+) -> _Triangles:
+    """Do the work of :func:`_prepare` on the corners and boxes of the faces."""
     x, y, z = 0, 1, 2
     s = _orient2d(a[:, x], a[:, y], b[:, x], b[:, y], c[:, x], c[:, y])
     sx = _orient2d(a[:, y], a[:, z], b[:, y], b[:, z], c[:, y], c[:, z])
@@ -595,23 +602,7 @@ def voxelize(
     >>> int(voxelize(V, F, (4, 4, 4), bounds=([-1, -1, -1], [2, 2, 2])).sum())
     8
     """
-    vertices, faces = check_mesh(vertices, faces)
-    shape = _shape(shape)
-    if bounds is None:
-        bounds = default_bounds(vertices, faces)
-    xc, yc, zc = cell_centres(shape, bounds)
-    if rows is not None:
-        i0, i1 = _rows(rows, shape[0])
-        xc = xc[i0:i1]
-    with np.errstate(all="ignore"):
-        # Only faces whose box holds a column's centre can meet a column's ray.
-        def meets_a_column(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-            i = np.searchsorted(xc, hi[:, 0], "right") > np.searchsorted(xc, lo[:, 0], "left")
-            j = np.searchsorted(yc, hi[:, 1], "right") > np.searchsorted(yc, lo[:, 1], "left")
-            return i & j
-
-        tris = _prepare(vertices, faces, meets_a_column)
-        return _voxelize(tris, xc, yc, zc)
+    return Mesh(vertices, faces).voxelize(shape, bounds, rows=rows)
 
 
 def _rows(rows: object, nx: int) -> tuple[int, int]:
@@ -893,7 +884,11 @@ class Mesh:
         )
         self.lo, self.hi = self.corners.min(axis=0), self.corners.max(axis=0)
         self.scale = float(np.max(np.abs(self.vertices)))
-        for array in (self.vertices, self.faces, self.corners, self.lo, self.hi):
+        #: The bounding box of the faces' vertices (see :func:`default_bounds`).
+        self.bounds = default_bounds(self.vertices, self.faces)
+        self._column_key: tuple | None = None
+        self._column_rows: tuple[np.ndarray, ...] = ()
+        for array in (self.vertices, self.faces, self.corners, self.lo, self.hi, *self.bounds):
             array.flags.writeable = False
 
     def crossings(self, P: object, r: object) -> Crossings:
@@ -907,6 +902,36 @@ class Mesh:
         P = _point("P", P)
         with np.errstate(all="ignore"):
             return _closest(P, self)
+
+    def voxelize(self, shape: object, bounds: object = None, *, rows: object = None) -> np.ndarray:
+        """:func:`voxelize` this mesh; a slab of ``rows`` costs only the faces it meets."""
+        shape = _shape(shape)
+        if bounds is None:
+            bounds = self.bounds
+        xc, yc, zc = cell_centres(shape, bounds)
+        i0, i1 = (0, shape[0]) if rows is None else _rows(rows, shape[0])
+        # Only faces whose box holds a column's centre can meet a column's ray.
+        first, stop, across = self._columns(shape, xc, yc)
+        keep = np.flatnonzero(across & (first < i1) & (stop > i0))
+        a, b, c = (self.corners[n][:, keep].T for n in range(3))
+        with np.errstate(all="ignore"):
+            tris = _prepared(a, b, c, self.lo[:, keep].T, self.hi[:, keep].T)
+            return _voxelize(tris, xc[i0:i1], yc, zc)
+
+    def _columns(self, shape: tuple, xc: np.ndarray, yc: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Each face's x rows [first, stop) of column centres, and whether it spans one in y.
+
+        Kept for the last grid: a grid made a slab at a time asks for it once per slab.
+        """
+        key = (shape, xc.tobytes(), yc.tobytes())
+        if self._column_key != key:
+            first = np.searchsorted(xc, self.lo[0], "left")
+            stop = np.searchsorted(xc, self.hi[0], "right")
+            across = np.searchsorted(yc, self.hi[1], "right") > np.searchsorted(
+                yc, self.lo[1], "left"
+            )
+            self._column_key, self._column_rows = key, (first, stop, across)
+        return self._column_rows
 
 
 def _crossings(P: np.ndarray, r: np.ndarray, mesh: Mesh) -> Crossings:

@@ -85,7 +85,7 @@ def _keep(name: str, vertices: object, faces: object, started: float) -> str:
     vertices, faces = solid.vertices, solid.faces
     _state.clear()
     _state.update(name=name, vertices=vertices, faces=faces, mesh=solid)
-    lo, hi = mesh.default_bounds(vertices, faces)
+    lo, hi = solid.bounds
     return json.dumps(
         {
             "ok": True,
@@ -211,18 +211,18 @@ def voxelize(request_json: object) -> bytes:
         request = _json(request_json, "the request")
         if "shape" not in request:
             raise ValueError("missing shape in the request")
-        vertices, faces = _current()
+        solid = _current_mesh()
         shape = request["shape"]
         shape = tuple(shape) if isinstance(shape, list) else shape
         bounds = request.get("bounds")
         if bounds is None:
-            bounds = mesh.default_bounds(vertices, faces)
+            bounds = solid.bounds
         rows = request.get("rows")
         if rows is None:
-            grid = mesh.voxelize(vertices, faces, shape, bounds=bounds)
+            grid = solid.voxelize(shape, bounds)
             seconds = time.perf_counter() - started
         else:
-            grid, seconds = _voxelize_rows(vertices, faces, shape, bounds, rows, started)
+            grid, seconds = _voxelize_rows(solid, shape, bounds, rows, started)
             if grid is None:
                 return _frame({"ok": True, "done": rows[1], "total": shape[0], "seconds": seconds})
         packed = np.packbits(grid, axis=None).tobytes()
@@ -241,9 +241,9 @@ def voxelize(request_json: object) -> bytes:
         return _frame(_error(error))
 
 
-def _voxelize_rows(vertices, faces, shape, bounds, rows, started):
+def _voxelize_rows(solid, shape, bounds, rows, started):
     """Fill one slab of the kept grid; return (the grid when complete else None, seconds)."""
-    slab = mesh.voxelize(vertices, faces, shape, bounds=bounds, rows=rows)
+    slab = solid.voxelize(shape, bounds, rows=rows)
     i0, i1 = rows
     key = (tuple(shape), json.dumps(np.asarray(bounds, dtype=np.float64).tolist()))
     if i0 == 0:

@@ -33,7 +33,12 @@ function tetraStl(name = "tetra"): string {
 type Hooks = {
   __raytri: {
     store: { solid: { value: { mesh: { name: string; indices: Uint32Array } | null; voxels: unknown } } };
-    view: { voxelCount(): number; solidDrawnFaces(): number; quality: { software: boolean } };
+    view: {
+      voxelCount(): number;
+      voxelTriangles(): number;
+      solidDrawnFaces(): number;
+      quality: { software: boolean };
+    };
   };
 };
 
@@ -199,12 +204,27 @@ test("on a software rasteriser a grid of more than 20,000 cells is drawn as its 
   // Every cell of the cube's own box is inside; only those with a face outside are drawn.
   await expect(page.getByTestId("voxel-status")).toContainText("32,768 cells inside", { timeout: 60_000 });
   const drawn = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
+  const triangles = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelTriangles());
   expect(await drawn()).toBe(32 ** 3 - 30 ** 3);
+  // Face by face: the 6 · 32² outer faces, 2 triangles each (as boxes: 12 for each of 5,768).
+  expect(await triangles()).toBe(2 * 6 * 32 ** 2);
+  // Cut below layer 16: the shell below it, and the cut's 32² tops (30² of them inner cells).
+  const slider = page.getByTestId("voxel-slice");
+  await slider.focus();
+  for (let i = 0; i < 16; i++) await page.keyboard.press("ArrowLeft");
+  await expect(slider).toHaveValue("16");
+  await expect.poll(drawn).toBe(32 ** 2 + 15 * (32 ** 2 - 30 ** 2) + 30 ** 2);
+  expect(await triangles()).toBe(2 * (32 ** 2 + 16 * 4 * 32 + 32 ** 2));
 });
 
 test("voxelizing runs in slabs: progress shows, Cancel stops it and keeps the grid before", async ({ page }) => {
-  await openApp(page, "#mode=solid&mesh=bunny");
-  await expect.poll(() => meshFaces(page), { timeout: 60_000 }).toMatchObject({ name: "bunny" });
+  await openApp(page, "#mode=solid&mesh=cube");
+  // A mesh big enough that a 256³ grid takes seconds on any machine (the bunny's takes about one).
+  const faces = 2 * 200 * 400;
+  await page
+    .getByTestId("solid-file")
+    .setInputFiles({ name: "sphere.stl", mimeType: "model/stl", buffer: sphereStl(201, 400) });
+  await expect.poll(() => meshFaces(page), { timeout: 60_000 }).toMatchObject({ name: "file", faces });
   await page.getByText("Voxelize", { exact: true }).first().click();
   await page.getByTestId("voxel-n").fill("16");
   await page.getByTestId("voxelize").click();

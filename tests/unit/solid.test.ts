@@ -9,8 +9,10 @@ import {
   decodeMesh,
   decodeVoxels,
   closestText,
+  cutFaces,
   layerCells,
   parityText,
+  shellFaces,
   voxelLayers,
   voxelFilled,
   type CrossingsAnswer,
@@ -48,6 +50,64 @@ describe("voxel layers", () => {
     expect(layers.cells.length / 3).toBe(56);
     expect([...layers.start]).toEqual([0, 16, 28, 40, 56]);
     expect(layerCells(fullGrid(4), 1).length / 3).toBe(16);
+  });
+});
+
+/** A grid of the given shape filled where `inside(i, j, k)`. */
+function gridOf(shape: [number, number, number], inside: (i: number, j: number, k: number) => boolean): VoxelGrid {
+  const [nx, ny, nz] = shape;
+  const bits = new Uint8Array(Math.ceil((nx * ny * nz) / 8));
+  let filled = 0;
+  for (let i = 0; i < nx; i++)
+    for (let j = 0; j < ny; j++)
+      for (let k = 0; k < nz; k++) {
+        if (!inside(i, j, k)) continue;
+        const bit = (i * ny + j) * nz + k;
+        bits[bit >> 3]! |= 0x80 >> (bit & 7);
+        filled++;
+      }
+  return {
+    shape,
+    bounds: [
+      [0, 0, 0],
+      [1, 1, 1],
+    ],
+    filled,
+    seconds: 0,
+    bits,
+  };
+}
+
+describe("a shell drawn face by face", () => {
+  it("a full n³ grid shows its 6 n² outer faces, by layer", () => {
+    const { faces, start } = shellFaces(fullGrid(4));
+    expect(faces.length / 4).toBe(6 * 16);
+    // Layer 0: 16 bottom faces and 4 × 4 side faces; the middle layers 16 sides each; the top 16 + 16.
+    expect([...start]).toEqual([0, 32, 48, 64, 96]);
+    const counts = [0, 0, 0, 0, 0, 0];
+    for (let n = 3; n < faces.length; n += 4) counts[faces[n]!]!++;
+    expect(counts).toEqual([16, 16, 16, 16, 16, 16]);
+  });
+
+  it("a lone cell has six faces; two touching cells hide the two between them", () => {
+    expect(shellFaces(gridOf([3, 3, 3], (i, j, k) => i === 1 && j === 1 && k === 1)).faces.length / 4).toBe(6);
+    const pair = shellFaces(gridOf([3, 1, 1], (i) => i < 2));
+    expect(pair.faces.length / 4).toBe(10);
+    // Cell 0 has no +x face (cell 1 is there), cell 1 no −x face.
+    const of = (i: number) => [...pair.faces].filter((_, n) => n % 4 === 3 && pair.faces[n - 3] === i);
+    expect(of(0)).not.toContain(0);
+    expect(of(1)).not.toContain(1);
+  });
+
+  it("a cut uncovers the tops of the cells under filled ones, and counts the inner ones", () => {
+    const grid = fullGrid(4);
+    const cut = cutFaces(grid, 2);
+    expect(cut.faces.length / 4).toBe(16);
+    expect([...cut.faces].filter((_, n) => n % 4 === 2).every((k) => k === 1)).toBe(true);
+    expect([...cut.faces].filter((_, n) => n % 4 === 3).every((d) => d === 4)).toBe(true);
+    // Of layer 1's 16 cells, the 2×2 in the middle are inner (no shell face).
+    expect(cut.newCells).toBe(4);
+    expect(cutFaces(grid, 4).faces.length).toBe(0);
   });
 });
 

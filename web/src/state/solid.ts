@@ -212,6 +212,75 @@ export function layerCells(grid: VoxelGrid, k: number): Int32Array {
   return Int32Array.from(out);
 }
 
+/** A cell face's outward direction: 0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z. */
+export const FACE_STEPS: readonly (readonly [number, number, number])[] = [
+  [1, 0, 0],
+  [-1, 0, 0],
+  [0, 1, 0],
+  [0, -1, 0],
+  [0, 0, 1],
+  [0, 0, -1],
+];
+
+/** The faces of filled cells that touch an empty cell or the grid's border, ordered by z layer. */
+export interface ShellFaces {
+  /** (i, j, k, direction) quadruples (direction: an index of FACE_STEPS). */
+  faces: Int32Array;
+  /** start[k]: how many of the faces belong to cells below layer k (length nz + 1). */
+  start: Int32Array;
+}
+
+/**
+ * The faces a viewer can see of the grid's filled cells: a shell cell has one to six, an inner
+ * cell none, so a shell drawn face by face has about a quarter of the triangles of its boxes.
+ */
+export function shellFaces(grid: VoxelGrid): ShellFaces {
+  const [nx, ny, nz] = grid.shape;
+  const cells = unpack(grid);
+  const sx = ny * nz;
+  const out: number[] = [];
+  const start = new Int32Array(nz + 1);
+  for (let k = 0; k < nz; k++) {
+    start[k] = out.length / 4;
+    for (let i = 0; i < nx; i++)
+      for (let j = 0; j < ny; j++) {
+        const c = i * sx + j * nz + k;
+        if (cells[c] !== 1) continue;
+        if (i === nx - 1 || cells[c + sx] !== 1) out.push(i, j, k, 0);
+        if (i === 0 || cells[c - sx] !== 1) out.push(i, j, k, 1);
+        if (j === ny - 1 || cells[c + nz] !== 1) out.push(i, j, k, 2);
+        if (j === 0 || cells[c - nz] !== 1) out.push(i, j, k, 3);
+        if (k === nz - 1 || cells[c + 1] !== 1) out.push(i, j, k, 4);
+        if (k === 0 || cells[c - 1] !== 1) out.push(i, j, k, 5);
+      }
+  }
+  start[nz] = out.length / 4;
+  return { faces: Int32Array.from(out), start };
+}
+
+/**
+ * What a cut below layer k uncovers: the +z faces of layer k − 1's cells under a filled cell
+ * (the others are shell faces already), and how many of those cells have no shell face.
+ */
+export function cutFaces(grid: VoxelGrid, k: number): { faces: Int32Array; newCells: number } {
+  const [nx, ny] = grid.shape;
+  const out: number[] = [];
+  let newCells = 0;
+  for (let i = 0; i < nx; i++)
+    for (let j = 0; j < ny; j++) {
+      if (!voxelFilled(grid, i, j, k - 1) || !filledAt(grid, i, j, k)) continue;
+      out.push(i, j, k - 1, 4);
+      if (FACE_STEPS.every(([di, dj, dk]) => filledAt(grid, i + di, j + dj, k - 1 + dk))) newCells++;
+    }
+  return { faces: Int32Array.from(out), newCells };
+}
+
+/** Whether (i, j, k) is a filled cell of the grid (outside it: empty). */
+function filledAt(grid: VoxelGrid, i: number, j: number, k: number): boolean {
+  const [nx, ny, nz] = grid.shape;
+  return i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz && voxelFilled(grid, i, j, k);
+}
+
 /** The mesh of a framed mesh_bytes answer (float32 positions, then uint32 indices). */
 export function decodeMesh(buffer: ArrayBuffer): { positions: Float32Array; indices: Uint32Array } {
   const { header, payload } = decodeFrame(buffer);

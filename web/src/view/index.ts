@@ -56,6 +56,8 @@ export interface ViewHandle {
   distanceRegion(): string | null;
   /** Solid mode: how many voxels are drawn (one InstancedMesh). */
   voxelCount(): number;
+  /** Triangles the voxels cost (12 a box, 2 a face of a shell). */
+  voxelTriangles(): number;
   /** Solid mode: how many of the mesh's faces are drawn (a simplified copy stands in for a big mesh). */
   solidDrawnFaces(): number;
   /** Walkthrough: build p = v1 + u e12 + v e13 as arrows (the barycentric step). */
@@ -369,6 +371,7 @@ export function mountView(
       stage.root.dataset.focus = names.join(" ");
     },
     voxelCount: () => solid.voxelCount,
+    voxelTriangles: () => solid.voxelTriangles,
     solidDrawnFaces: () => solid.drawnFaces,
     showConstruction(shown) {
       construction.setShown(shown);

@@ -26,11 +26,14 @@ import {
 } from "three";
 import type { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
 import {
-  layerCells,
+  cutFaces,
+  FACE_STEPS,
+  shellFaces,
   voxelLayers,
   type CrossingsAnswer,
   type MeshClosestAnswer,
   type MeshData,
+  type ShellFaces,
   type VoxelGrid,
   type VoxelLayers,
 } from "../state/solid";
@@ -45,6 +48,8 @@ const ALL_EDGES_UP_TO = 4000;
 const CREASES_UP_TO = 200_000;
 const MARK_PX = 6;
 const BEHIND_OPACITY = 0.3;
+/** A voxel is drawn this much smaller than its cell, so neighbours show a gap. */
+const VOXEL_FILL = 0.9;
 
 export interface SolidViewOptions {
   /** The most faces drawn as they are; a larger mesh is drawn from a simplified copy. */
@@ -80,7 +85,10 @@ export class SolidView {
   );
   private voxels: InstancedMesh | null = null;
   private layers: VoxelLayers | null = null;
+  /** A grid drawn as its shell: the faces a viewer can see (else every cell is a box). */
+  private shell: ShellFaces | null = null;
   private cap: InstancedMesh | null = null;
+  private drawnCells = 0;
   private slicePlane: Mesh | null = null;
   private shownSlice: number | null | undefined = undefined;
   private shownMesh: MeshData | null = null;
@@ -247,8 +255,9 @@ export class SolidView {
 
   /**
    * Draws the filled cells of `grid` as one InstancedMesh ordered by z layer, so a slice below
-   * layer `slice` (null: none) only changes how many instances are drawn; a sliced shell gets
-   * its cut layer drawn whole, and the cut is shown as a translucent plane.
+   * layer `slice` (null: none) only changes how many instances are drawn. Each cell is a box;
+   * a grid too full for that is drawn as its shell, face by face, and a cut through it gets the
+   * faces it uncovers, with a translucent plane where it cuts.
    */
   setVoxels(grid: VoxelGrid | null, slice: number | null = null): void {
     if (grid !== this.shownGrid) {
@@ -256,7 +265,10 @@ export class SolidView {
       this.removeVoxels();
       if (grid && grid.filled > 0) {
         this.layers = voxelLayers(grid, this.options.cellLimit);
-        this.voxels = this.instances(grid, this.layers.cells, "voxels");
+        this.shell = this.layers.shellOnly ? shellFaces(grid) : null;
+        this.voxels = this.shell
+          ? this.faceInstances(grid, this.shell.faces, "voxels")
+          : this.boxInstances(grid, this.layers.cells, "voxels");
         this.group.add(this.voxels);
       }
       this.shownSlice = undefined;
@@ -267,10 +279,13 @@ export class SolidView {
     if (!grid || !this.voxels || !this.layers) return;
     const nz = grid.shape[2];
     const k = slice ?? nz;
-    this.voxels.count = this.layers.start[k]!;
+    this.voxels.count = (this.shell ?? this.layers).start[k]!;
+    this.drawnCells = this.layers.start[k]!;
     if (slice === null) return;
-    if (this.layers.shellOnly && k > 0) {
-      this.cap = this.instances(grid, layerCells(grid, k - 1), "voxel-cap");
+    if (this.shell && k > 0) {
+      const cut = cutFaces(grid, k);
+      this.cap = this.faceInstances(grid, cut.faces, "voxel-cap");
+      this.drawnCells += cut.newCells;
       this.group.add(this.cap);
     }
     const [lo, hi] = grid.bounds;
@@ -281,16 +296,33 @@ export class SolidView {
     this.group.add(plane);
   }
 
-  private instances(grid: VoxelGrid, cells: Int32Array, name: string): InstancedMesh {
-    const [lo, hi] = grid.bounds;
-    const size = [0, 1, 2].map((a) => (hi[a]! - lo[a]!) / grid.shape[a]!) as [number, number, number];
-    const box = new BoxGeometry(size[0] * 0.9, size[1] * 0.9, size[2] * 0.9);
+  private boxInstances(grid: VoxelGrid, cells: Int32Array, name: string): InstancedMesh {
+    const size = cellSize(grid);
+    const box = new BoxGeometry(size[0] * VOXEL_FILL, size[1] * VOXEL_FILL, size[2] * VOXEL_FILL);
     const mesh = new InstancedMesh(box, this.voxelMaterial, cells.length / 3);
     mesh.name = name;
     const m = new Matrix4();
     for (let n = 0; n < cells.length / 3; n++) {
-      const [i, j, k] = [cells[3 * n]!, cells[3 * n + 1]!, cells[3 * n + 2]!];
-      m.makeTranslation(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
+      m.setPosition(cellCentre(grid, size, cells[3 * n]!, cells[3 * n + 1]!, cells[3 * n + 2]!));
+      mesh.setMatrixAt(n, m);
+    }
+    mesh.instanceMatrix.needsUpdate = true;
+    return mesh;
+  }
+
+  /** One unit square per face, turned to face out and placed where its cell's box face is. */
+  private faceInstances(grid: VoxelGrid, faces: Int32Array, name: string): InstancedMesh {
+    const size = cellSize(grid);
+    const mesh = new InstancedMesh(new PlaneGeometry(1, 1), this.voxelMaterial, faces.length / 4);
+    mesh.name = name;
+    const bases = FACE_STEPS.map((step) => faceBasis(step, size));
+    const m = new Matrix4();
+    const offset = new Vector3();
+    for (let n = 0; n < faces.length / 4; n++) {
+      const step = FACE_STEPS[faces[4 * n + 3]!]!;
+      const centre = cellCentre(grid, size, faces[4 * n]!, faces[4 * n + 1]!, faces[4 * n + 2]!);
+      offset.set(step[0] * size[0], step[1] * size[1], step[2] * size[2]).multiplyScalar(VOXEL_FILL / 2);
+      m.copy(bases[faces[4 * n + 3]!]!).setPosition(centre.add(offset));
       mesh.setMatrixAt(n, m);
     }
     mesh.instanceMatrix.needsUpdate = true;
@@ -306,6 +338,8 @@ export class SolidView {
     }
     this.voxels = null;
     this.layers = null;
+    this.shell = null;
+    this.drawnCells = 0;
   }
 
   private dropCap(): void {
@@ -337,9 +371,15 @@ export class SolidView {
     this.closestLine.computeLineDistances();
   }
 
-  /** How many voxels are drawn (the page tests read it). */
+  /** How many voxels are drawn, whole or by their faces (the page tests read it). */
   get voxelCount(): number {
-    return (this.voxels?.count ?? 0) + (this.cap?.count ?? 0);
+    return this.drawnCells;
+  }
+
+  /** How many triangles the voxels cost the rasteriser (a box has 12, a face 2). */
+  get voxelTriangles(): number {
+    if (!this.voxels) return 0;
+    return this.shell ? 2 * (this.voxels.count + (this.cap?.count ?? 0)) : 12 * this.voxels.count;
   }
 
   layout(stage: Stage): void {
@@ -359,4 +399,30 @@ export class SolidView {
     this.closestLine.geometry.dispose();
     this.closestLabel.element.remove();
   }
+}
+
+type Vec = readonly [number, number, number];
+
+function cellSize(grid: VoxelGrid): [number, number, number] {
+  const [lo, hi] = grid.bounds;
+  return [0, 1, 2].map((a) => (hi[a]! - lo[a]!) / grid.shape[a]!) as [number, number, number];
+}
+
+function cellCentre(grid: VoxelGrid, size: Vec, i: number, j: number, k: number): Vector3 {
+  const lo = grid.bounds[0];
+  return new Vector3(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
+}
+
+/**
+ * The square's turn and size for a face along `step`: its normal (local z) along the step, its
+ * sides along the other two axes, in the order that keeps the front side outward.
+ */
+function faceBasis(step: Vec, size: Vec): Matrix4 {
+  const axis = step.findIndex((x) => x !== 0);
+  const sign = step[axis]!;
+  const [b, c] = [(axis + 1) % 3, (axis + 2) % 3];
+  // e_b × e_c = e_axis: swapping the sides turns the front the other way.
+  const [x, y] = sign > 0 ? [b, c] : [c, b];
+  const unit = (a: number, length: number) => new Vector3().setComponent(a, length);
+  return new Matrix4().makeBasis(unit(x, size[x]! * VOXEL_FILL), unit(y, size[y]! * VOXEL_FILL), unit(axis, sign));
 }
