@@ -12,6 +12,8 @@ ray from it crosses the surface an odd number of times.
 - :func:`voxelize`: a grid of cells, one +z ray per column of cells.
 - :func:`closest_point`: the nearest point of the surface, the distance signed by
   :func:`contains`.
+- :class:`Mesh`: a checked mesh kept for many queries (its ``crossings``, ``closest_point``
+  and ``voxelize`` skip the checks and gathers the functions above make on every call).
 
 The tie rule (why an edge is counted once)
 ------------------------------------------
