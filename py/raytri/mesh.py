@@ -276,24 +276,13 @@ class _Triangles:
     hi: np.ndarray
 
 
-def _prepare(vertices: np.ndarray, faces: np.ndarray, select=None) -> _Triangles:
-    """Compute the exact orientation signs and the edge tie-breaks of every triangle.
-
-    ``select(lo, hi)``, if given, picks by their boxes the faces worth preparing.
-    """
-    a, b, c = (vertices[faces[:, i]] for i in range(3))
-    lo = np.minimum(np.minimum(a, b), c)
-    hi = np.maximum(np.maximum(a, b), c)
-    if select is not None:
-        keep = np.flatnonzero(select(lo, hi))
-        a, b, c, lo, hi = (x[keep] for x in (a, b, c, lo, hi))
-    return _prepared(a, b, c, lo, hi)
-
-
-def _prepared(
+def _prepare(
     a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray, hi: np.ndarray
 ) -> _Triangles:
-    """Do the work of :func:`_prepare` on the corners and boxes of the faces."""
+    """Compute the exact orientation signs and the edge tie-breaks of the faces a b c.
+
+    ``lo`` and ``hi`` are the faces' bounding boxes (see :meth:`Mesh._triangles`).
+    """
     x, y, z = 0, 1, 2
     s = _orient2d(a[:, x], a[:, y], b[:, x], b[:, y], c[:, x], c[:, y])
     sx = _orient2d(a[:, y], a[:, z], b[:, y], b[:, z], c[:, y], c[:, z])
@@ -399,10 +388,9 @@ def contains(points: object, vertices: object, faces: object, *, naive: bool = F
     [True, False, False]
     """
     P = _points("points", points)
-    vertices, faces = check_mesh(vertices, faces)
+    solid = Mesh(vertices, faces)
     with np.errstate(all="ignore"):
-        tris = _prepare(vertices, faces)
-        return _contains(P, tris, naive=naive)
+        return _contains(P, solid._triangles(slice(None)), naive=naive)
 
 
 def _contains(P: np.ndarray, tris: _Triangles, *, naive: bool) -> np.ndarray:
@@ -915,10 +903,13 @@ class Mesh:
         # Only faces whose box holds a column's centre can meet a column's ray.
         first, stop, across = self._columns(shape, xc, yc)
         keep = np.flatnonzero(across & (first < i1) & (stop > i0))
-        a, b, c = (self.corners[n][:, keep].T for n in range(3))
         with np.errstate(all="ignore"):
-            tris = _prepared(a, b, c, self.lo[:, keep].T, self.hi[:, keep].T)
-            return _voxelize(tris, xc[i0:i1], yc, zc)
+            return _voxelize(self._triangles(keep), xc[i0:i1], yc, zc)
+
+    def _triangles(self, keep: np.ndarray) -> _Triangles:
+        """Return the faces ``keep`` (indices, a mask or a slice) prepared for +z rays."""
+        a, b, c = (self.corners[n][:, keep].T for n in range(3))
+        return _prepare(a, b, c, self.lo[:, keep].T, self.hi[:, keep].T)
 
     def _columns(self, shape: tuple, xc: np.ndarray, yc: np.ndarray) -> tuple[np.ndarray, ...]:
         """Each face's x rows [first, stop) of column centres, and whether it spans one in y.
@@ -1241,7 +1232,7 @@ def _closest(P: np.ndarray, mesh: Mesh) -> MeshClosest:
     # Only faces whose xy box holds P can meet its +z ray or hold P.
     lo, hi = mesh.lo, mesh.hi
     under = (lo[0] <= P[0]) & (lo[1] <= P[1]) & (hi[0] >= P[0]) & (hi[1] >= P[1])
-    below = _prepare(mesh.vertices, mesh.faces[under])
+    below = mesh._triangles(under)
     inside = len(below.s) > 0 and bool(_contains(P[None, :], below, naive=False)[0])
     distance = float(best[tri])
     return MeshClosest(

@@ -84,7 +84,7 @@ def _keep(name: str, vertices: object, faces: object, started: float) -> str:
     solid = mesh.Mesh(vertices, faces)
     vertices, faces = solid.vertices, solid.faces
     _state.clear()
-    _state.update(name=name, vertices=vertices, faces=faces, mesh=solid)
+    _state.update(name=name, mesh=solid)
     lo, hi = solid.bounds
     return json.dumps(
         {
@@ -99,17 +99,17 @@ def _keep(name: str, vertices: object, faces: object, started: float) -> str:
     )
 
 
-def _current() -> tuple[np.ndarray, np.ndarray]:
-    """Return the current mesh, or raise ValueError when none is loaded."""
-    if "vertices" not in _state:
-        raise ValueError("no mesh is loaded: call load_stl, load_builtin or load_json first")
-    return _state["vertices"], _state["faces"]
-
-
 def _current_mesh() -> mesh.Mesh:
-    """Return the current mesh for repeated queries (see :class:`raytri.mesh.Mesh`)."""
-    _current()
+    """Return the current mesh (see :class:`raytri.mesh.Mesh`), or raise ValueError when none."""
+    if "mesh" not in _state:
+        raise ValueError("no mesh is loaded: call load_stl, load_builtin or load_json first")
     return _state["mesh"]
+
+
+def _current() -> tuple[np.ndarray, np.ndarray]:
+    """Return the current mesh's vertices and faces."""
+    solid = _current_mesh()
+    return solid.vertices, solid.faces
 
 
 def load_stl(data: object) -> str:

@@ -10,7 +10,6 @@ import {
   decodeVoxels,
   closestText,
   cutFaces,
-  layerCells,
   parityText,
   shellFaces,
   voxelLayers,
@@ -43,13 +42,12 @@ describe("voxel layers", () => {
     expect(layers.cells.filter((_, n) => n % 3 === 2).every((k, n, ks) => n === 0 || k >= ks[n - 1]!)).toBe(true);
   });
 
-  it("above the limit only the shell, and a cut layer is drawn whole", () => {
+  it("above the limit only the shell", () => {
     const layers = voxelLayers(fullGrid(4), 10);
     expect(layers.shellOnly).toBe(true);
     // 64 cells less the 2×2×2 inside.
     expect(layers.cells.length / 3).toBe(56);
     expect([...layers.start]).toEqual([0, 16, 28, 40, 56]);
-    expect(layerCells(fullGrid(4), 1).length / 3).toBe(16);
   });
 });
 

@@ -204,14 +204,6 @@ function unpack(grid: VoxelGrid): Uint8Array {
   return cells;
 }
 
-/** Every filled cell of layer k (the cut face of a sliced shell). */
-export function layerCells(grid: VoxelGrid, k: number): Int32Array {
-  const [nx, ny] = grid.shape;
-  const out: number[] = [];
-  for (let i = 0; i < nx; i++) for (let j = 0; j < ny; j++) if (voxelFilled(grid, i, j, k)) out.push(i, j, k);
-  return Int32Array.from(out);
-}
-
 /** A cell face's outward direction: 0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z. */
 export const FACE_STEPS: readonly (readonly [number, number, number])[] = [
   [1, 0, 0],

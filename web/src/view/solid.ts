@@ -302,8 +302,9 @@ export class SolidView {
     const mesh = new InstancedMesh(box, this.voxelMaterial, cells.length / 3);
     mesh.name = name;
     const m = new Matrix4();
+    const centre = new Vector3();
     for (let n = 0; n < cells.length / 3; n++) {
-      m.setPosition(cellCentre(grid, size, cells[3 * n]!, cells[3 * n + 1]!, cells[3 * n + 2]!));
+      m.setPosition(cellCentre(grid, size, cells[3 * n]!, cells[3 * n + 1]!, cells[3 * n + 2]!, centre));
       mesh.setMatrixAt(n, m);
     }
     mesh.instanceMatrix.needsUpdate = true;
@@ -317,12 +318,14 @@ export class SolidView {
     mesh.name = name;
     const bases = FACE_STEPS.map((step) => faceBasis(step, size));
     const m = new Matrix4();
+    const centre = new Vector3();
     const offset = new Vector3();
     for (let n = 0; n < faces.length / 4; n++) {
-      const step = FACE_STEPS[faces[4 * n + 3]!]!;
-      const centre = cellCentre(grid, size, faces[4 * n]!, faces[4 * n + 1]!, faces[4 * n + 2]!);
+      const d = faces[4 * n + 3]!;
+      const step = FACE_STEPS[d]!;
+      cellCentre(grid, size, faces[4 * n]!, faces[4 * n + 1]!, faces[4 * n + 2]!, centre);
       offset.set(step[0] * size[0], step[1] * size[1], step[2] * size[2]).multiplyScalar(VOXEL_FILL / 2);
-      m.copy(bases[faces[4 * n + 3]!]!).setPosition(centre.add(offset));
+      m.copy(bases[d]!).setPosition(centre.add(offset));
       mesh.setMatrixAt(n, m);
     }
     mesh.instanceMatrix.needsUpdate = true;
@@ -408,9 +411,10 @@ function cellSize(grid: VoxelGrid): [number, number, number] {
   return [0, 1, 2].map((a) => (hi[a]! - lo[a]!) / grid.shape[a]!) as [number, number, number];
 }
 
-function cellCentre(grid: VoxelGrid, size: Vec, i: number, j: number, k: number): Vector3 {
+/** The centre of cell (i, j, k), written into `into` (hundreds of thousands per grid). */
+function cellCentre(grid: VoxelGrid, size: Vec, i: number, j: number, k: number, into: Vector3): Vector3 {
   const lo = grid.bounds[0];
-  return new Vector3(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
+  return into.set(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
 }
 
 /**
