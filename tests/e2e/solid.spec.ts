@@ -158,7 +158,7 @@ test("a mesh bigger than a software renderer draws at speed is drawn from a simp
   await expect(note).toBeHidden();
 });
 
-test("voxelize: instances drawn and Python's time shown", async ({ page }) => {
+test("voxelize: cells drawn and Python's time shown", async ({ page }) => {
   await openApp(page, "#mode=solid&mesh=torus");
   await expect.poll(() => meshFaces(page)).toMatchObject({ name: "torus" });
   await page.getByText("Voxelize", { exact: true }).first().click(); // opens the details
@@ -167,10 +167,11 @@ test("voxelize: instances drawn and Python's time shown", async ({ page }) => {
   await expect(page.getByTestId("voxel-status")).toContainText(/24³ grid: [\d,]+ cells inside; Python took [\d.]+ ms/, {
     timeout: 60_000,
   });
-  const count = await page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
-  expect(count).toBeGreaterThan(0);
+  // The squares are built in a worker and drawn when they arrive.
+  const count = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
+  await expect.poll(count).toBeGreaterThan(0);
   const status = await page.getByTestId("voxel-status").textContent();
-  expect(status).toContain(`${count.toLocaleString("en-US")} cells inside`);
+  expect(status).toContain(`${(await count()).toLocaleString("en-US")} cells inside`);
   expect(Number(await page.getByTestId("voxel-status").getAttribute("data-ms"))).toBeGreaterThan(0);
 });
 
@@ -183,7 +184,7 @@ test("the voxel grid sliced by its slider: fewer cells drawn, and all again at t
   await expect(page.getByTestId("voxel-status")).toContainText("16³ grid", { timeout: 60_000 });
   const drawn = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
   // The cube fills its own box: every one of the 16³ cells.
-  expect(await drawn()).toBe(4096);
+  await expect.poll(drawn).toBe(4096);
   const slider = page.getByTestId("voxel-slice");
   await slider.focus();
   for (let i = 0; i < 12; i++) await page.keyboard.press("ArrowLeft");
@@ -194,7 +195,7 @@ test("the voxel grid sliced by its slider: fewer cells drawn, and all again at t
   await expect.poll(drawn).toBe(4096);
 });
 
-test("on a software rasteriser a grid of more than 20,000 cells is drawn as its shell", async ({ page }) => {
+test("on a software rasteriser a grid of more than 8,000 cells is drawn as its shell", async ({ page }) => {
   await openApp(page, "#mode=solid&mesh=cube");
   await expect.poll(() => meshFaces(page)).toMatchObject({ name: "cube" });
   expect(await page.evaluate(() => (window as unknown as Hooks).__raytri.view.quality.software)).toBe(true);
@@ -205,7 +206,7 @@ test("on a software rasteriser a grid of more than 20,000 cells is drawn as its 
   await expect(page.getByTestId("voxel-status")).toContainText("32,768 cells inside", { timeout: 60_000 });
   const drawn = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelCount());
   const triangles = () => page.evaluate(() => (window as unknown as Hooks).__raytri.view.voxelTriangles());
-  expect(await drawn()).toBe(32 ** 3 - 30 ** 3);
+  await expect.poll(drawn).toBe(32 ** 3 - 30 ** 3);
   // Face by face: the 6 · 32² outer faces, 2 triangles each (as boxes: 12 for each of 5,768).
   expect(await triangles()).toBe(2 * 6 * 32 ** 2);
   // Cut below layer 16: the shell below it, and the cut's 32² tops (30² of them inner cells).

@@ -11,8 +11,7 @@ import {
   closestText,
   cutFaces,
   parityText,
-  shellFaces,
-  voxelLayers,
+  voxelFaces,
   voxelFilled,
   type CrossingsAnswer,
   type VoxelGrid,
@@ -33,21 +32,33 @@ function fullGrid(n: number): VoxelGrid {
   };
 }
 
-describe("voxel layers", () => {
-  it("draws every cell, by layer, up to the limit", () => {
-    const layers = voxelLayers(fullGrid(4));
-    expect(layers.shellOnly).toBe(false);
-    expect(layers.cells.length / 3).toBe(64);
-    expect([...layers.start]).toEqual([0, 16, 32, 48, 64]);
-    expect(layers.cells.filter((_, n) => n % 3 === 2).every((k, n, ks) => n === 0 || k >= ks[n - 1]!)).toBe(true);
+/** The cells (i, j, k) the squares belong to, each once, in the squares' order. */
+function cellsOf(faces: Int32Array): number[][] {
+  const out: number[][] = [];
+  for (let n = 0; n < faces.length; n += 4) {
+    const cell = [faces[n]!, faces[n + 1]!, faces[n + 2]!];
+    if (out.at(-1)?.join() !== cell.join()) out.push(cell);
+  }
+  return out;
+}
+
+describe("voxel squares", () => {
+  it("up to the limit, every cell is a box of six squares, by layer", () => {
+    const drawn = voxelFaces(fullGrid(4));
+    expect(drawn.shellOnly).toBe(false);
+    expect(drawn.faces.length / 4).toBe(6 * 64);
+    expect([...drawn.start]).toEqual([0, 96, 192, 288, 384]);
+    expect([...drawn.cells]).toEqual([0, 16, 32, 48, 64]);
+    const ks = cellsOf(drawn.faces).map((cell) => cell[2]!);
+    expect(ks.every((k, n) => n === 0 || k >= ks[n - 1]!)).toBe(true);
+    expect(new Set(cellsOf(drawn.faces).map((cell) => cell.join())).size).toBe(64);
   });
 
-  it("above the limit only the shell", () => {
-    const layers = voxelLayers(fullGrid(4), 10);
-    expect(layers.shellOnly).toBe(true);
+  it("above the limit only the shell: the cells with a face to show", () => {
+    const drawn = voxelFaces(fullGrid(4), 10);
+    expect(drawn.shellOnly).toBe(true);
     // 64 cells less the 2×2×2 inside.
-    expect(layers.cells.length / 3).toBe(56);
-    expect([...layers.start]).toEqual([0, 16, 28, 40, 56]);
+    expect([...drawn.cells]).toEqual([0, 16, 28, 40, 56]);
   });
 });
 
@@ -78,7 +89,7 @@ function gridOf(shape: [number, number, number], inside: (i: number, j: number, 
 
 describe("a shell drawn face by face", () => {
   it("a full n³ grid shows its 6 n² outer faces, by layer", () => {
-    const { faces, start } = shellFaces(fullGrid(4));
+    const { faces, start } = voxelFaces(fullGrid(4), 0);
     expect(faces.length / 4).toBe(6 * 16);
     // Layer 0: 16 bottom faces and 4 × 4 side faces; the middle layers 16 sides each; the top 16 + 16.
     expect([...start]).toEqual([0, 32, 48, 64, 96]);
@@ -88,8 +99,16 @@ describe("a shell drawn face by face", () => {
   });
 
   it("a lone cell has six faces; two touching cells hide the two between them", () => {
-    expect(shellFaces(gridOf([3, 3, 3], (i, j, k) => i === 1 && j === 1 && k === 1)).faces.length / 4).toBe(6);
-    const pair = shellFaces(gridOf([3, 1, 1], (i) => i < 2));
+    expect(
+      voxelFaces(
+        gridOf([3, 3, 3], (i, j, k) => i === 1 && j === 1 && k === 1),
+        0,
+      ).faces.length / 4,
+    ).toBe(6);
+    const pair = voxelFaces(
+      gridOf([3, 1, 1], (i) => i < 2),
+      0,
+    );
     expect(pair.faces.length / 4).toBe(10);
     // Cell 0 has no +x face (cell 1 is there), cell 1 no −x face.
     const of = (i: number) => [...pair.faces].filter((_, n) => n % 4 === 3 && pair.faces[n - 3] === i);
@@ -186,8 +205,12 @@ describe("voxel frames", () => {
     expect(grid.filled).toBe(3);
     expect(grid.seconds).toBe(0.012);
     // By z layer: k = 0, 1, 2.
-    expect([...voxelLayers(grid).cells]).toEqual([0, 0, 0, 1, 1, 1, 0, 1, 2]);
-    expect([...voxelLayers(grid).start]).toEqual([0, 1, 2, 3]);
+    expect(cellsOf(voxelFaces(grid).faces)).toEqual([
+      [0, 0, 0],
+      [1, 1, 1],
+      [0, 1, 2],
+    ]);
+    expect([...voxelFaces(grid).cells]).toEqual([0, 1, 2, 3]);
     expect(voxelFilled(grid, 0, 1, 2)).toBe(true);
     expect(voxelFilled(grid, 1, 1, 2)).toBe(false);
   });

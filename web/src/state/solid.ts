@@ -143,68 +143,19 @@ export const voxelFilled = (grid: VoxelGrid, i: number, j: number, k: number): b
   return (grid.bits[bit >> 3]! & (0x80 >> (bit & 7))) !== 0;
 };
 
-/** Above this many filled cells only the grid's outer shell is drawn (and the cut layer). */
-export const ALL_CELLS_UP_TO = 300_000;
 /**
- * The same on a software rasteriser, where every box's 12 triangles cost CPU time in every
- * frame (137,000 boxes of a sphere at 64³ took 6 s a frame on SwiftShader).
+ * Above this many filled cells only the grid's outer shell is drawn (and the cut layer): each
+ * cell drawn whole is six squares, 24 vertices, of one geometry.
  */
-export const ALL_CELLS_UP_TO_SOFTWARE = 20_000;
+export const ALL_CELLS_UP_TO = 50_000;
+/**
+ * The same on a software rasteriser, where every triangle costs CPU time in every frame: the
+ * bunny's 8,820 cells at 32³ are 105,840 triangles as boxes (0.35 s a frame on a slow 2-core
+ * machine) and 14,000 as a shell.
+ */
+export const ALL_CELLS_UP_TO_SOFTWARE = 8_000;
 
-/** The cells to draw, ordered by z layer, so a slice below layer k is the first start[k] of them. */
-export interface VoxelLayers {
-  /** (i, j, k) triples. */
-  cells: Int32Array;
-  /** start[k]: how many of the cells lie below layer k (length nz + 1). */
-  start: Int32Array;
-  /** Only the shell: cells with an empty 6-neighbour or on the grid's border. */
-  shellOnly: boolean;
-}
-
-/** The filled cells of `grid` by z layer: all of them, or the shell when there are too many. */
-export function voxelLayers(grid: VoxelGrid, allUpTo = ALL_CELLS_UP_TO): VoxelLayers {
-  const [nx, ny, nz] = grid.shape;
-  const shellOnly = grid.filled > allUpTo;
-  const cells = unpack(grid);
-  const sx = ny * nz;
-  const at = (c: number) => cells[c] === 1;
-  const out: number[] = [];
-  const start = new Int32Array(nz + 1);
-  for (let k = 0; k < nz; k++) {
-    start[k] = out.length / 3;
-    for (let i = 0; i < nx; i++)
-      for (let j = 0; j < ny; j++) {
-        const c = i * sx + j * nz + k;
-        if (!at(c)) continue;
-        const inner =
-          i > 0 &&
-          i < nx - 1 &&
-          j > 0 &&
-          j < ny - 1 &&
-          k > 0 &&
-          k < nz - 1 &&
-          at(c - sx) &&
-          at(c + sx) &&
-          at(c - nz) &&
-          at(c + nz) &&
-          at(c - 1) &&
-          at(c + 1);
-        if (!shellOnly || !inner) out.push(i, j, k);
-      }
-  }
-  start[nz] = out.length / 3;
-  return { cells: Int32Array.from(out), start, shellOnly };
-}
-
-/** One byte per cell (1: filled), C order. */
-function unpack(grid: VoxelGrid): Uint8Array {
-  const total = grid.shape[0] * grid.shape[1] * grid.shape[2];
-  const cells = new Uint8Array(total);
-  for (let bit = 0; bit < total; bit++) cells[bit] = (grid.bits[bit >> 3]! >> (7 - (bit & 7))) & 1;
-  return cells;
-}
-
-/** A cell face's outward direction: 0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z. */
+/** A cell face's outward direction: 0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z (axis d >> 1, sign by d & 1). */
 export const FACE_STEPS: readonly (readonly [number, number, number])[] = [
   [1, 0, 0],
   [-1, 0, 0],
@@ -214,40 +165,92 @@ export const FACE_STEPS: readonly (readonly [number, number, number])[] = [
   [0, 0, -1],
 ];
 
-/** The faces of filled cells that touch an empty cell or the grid's border, ordered by z layer. */
-export interface ShellFaces {
+/** The squares to draw for a grid, by z layer, so a cut below layer k is the first start[k] of them. */
+export interface VoxelFaces {
   /** (i, j, k, direction) quadruples (direction: an index of FACE_STEPS). */
   faces: Int32Array;
   /** start[k]: how many of the faces belong to cells below layer k (length nz + 1). */
   start: Int32Array;
+  /** cells[k]: how many of the cells drawn lie below layer k (length nz + 1). */
+  cells: Int32Array;
+  /** Only the shell: the faces that touch an empty cell or the grid's border. */
+  shellOnly: boolean;
 }
 
+/** How many bits of a 6-bit face mask are set. */
+const FACES_IN = Uint8Array.from({ length: 64 }, (_, m) => [0, 1, 2, 3, 4, 5].filter((d) => m & (1 << d)).length);
+
 /**
- * The faces a viewer can see of the grid's filled cells: a shell cell has one to six, an inner
- * cell none, so a shell drawn face by face has about a quarter of the triangles of its boxes.
+ * The squares of the grid's filled cells: all six of every cell, or, when there are more than
+ * `allUpTo`, only the faces a viewer can see (those touching an empty cell or the border; an
+ * inner cell has none, so a shell has about a quarter of its boxes' triangles).
+ *
+ * Both passes walk the cells in memory order and sort by layer by counting: a walk layer by layer
+ * strides through the grid, and at 256³ that took seconds.
  */
-export function shellFaces(grid: VoxelGrid): ShellFaces {
+export function voxelFaces(grid: VoxelGrid, allUpTo = ALL_CELLS_UP_TO): VoxelFaces {
   const [nx, ny, nz] = grid.shape;
+  const shellOnly = grid.filled > allUpTo;
+  // Bit 0: filled; bits 1–6: the cell's faces to draw, once found.
   const cells = unpack(grid);
   const sx = ny * nz;
-  const out: number[] = [];
-  const start = new Int32Array(nz + 1);
-  for (let k = 0; k < nz; k++) {
-    start[k] = out.length / 4;
-    for (let i = 0; i < nx; i++)
-      for (let j = 0; j < ny; j++) {
-        const c = i * sx + j * nz + k;
-        if (cells[c] !== 1) continue;
-        if (i === nx - 1 || cells[c + sx] !== 1) out.push(i, j, k, 0);
-        if (i === 0 || cells[c - sx] !== 1) out.push(i, j, k, 1);
-        if (j === ny - 1 || cells[c + nz] !== 1) out.push(i, j, k, 2);
-        if (j === 0 || cells[c - nz] !== 1) out.push(i, j, k, 3);
-        if (k === nz - 1 || cells[c + 1] !== 1) out.push(i, j, k, 4);
-        if (k === 0 || cells[c - 1] !== 1) out.push(i, j, k, 5);
+  const faceCount = new Int32Array(nz + 1);
+  const cellCount = new Int32Array(nz + 1);
+  for (let i = 0, c = 0; i < nx; i++)
+    for (let j = 0; j < ny; j++)
+      for (let k = 0; k < nz; k++, c++) {
+        if ((cells[c]! & 1) === 0) continue;
+        let mask = 63;
+        if (shellOnly) {
+          mask = 0;
+          if (i === nx - 1 || (cells[c + sx]! & 1) === 0) mask |= 1;
+          if (i === 0 || (cells[c - sx]! & 1) === 0) mask |= 2;
+          if (j === ny - 1 || (cells[c + nz]! & 1) === 0) mask |= 4;
+          if (j === 0 || (cells[c - nz]! & 1) === 0) mask |= 8;
+          if (k === nz - 1 || (cells[c + 1]! & 1) === 0) mask |= 16;
+          if (k === 0 || (cells[c - 1]! & 1) === 0) mask |= 32;
+          if (mask === 0) continue;
+        }
+        cells[c] = 1 | (mask << 1);
+        faceCount[k + 1]! += FACES_IN[mask]!;
+        cellCount[k + 1]!++;
       }
+  for (let k = 0; k < nz; k++) {
+    faceCount[k + 1]! += faceCount[k]!;
+    cellCount[k + 1]! += cellCount[k]!;
   }
-  start[nz] = out.length / 4;
-  return { faces: Int32Array.from(out), start };
+  const faces = new Int32Array(4 * faceCount[nz]!);
+  const next = faceCount.slice(0, nz);
+  for (let i = 0, c = 0; i < nx; i++)
+    for (let j = 0; j < ny; j++)
+      for (let k = 0; k < nz; k++, c++) {
+        const mask = cells[c]! >> 1;
+        if (mask === 0) continue;
+        for (let d = 0; d < 6; d++) {
+          if ((mask & (1 << d)) === 0) continue;
+          const at = 4 * next[k]!++;
+          faces[at] = i;
+          faces[at + 1] = j;
+          faces[at + 2] = k;
+          faces[at + 3] = d;
+        }
+      }
+  return { faces, start: faceCount, cells: cellCount, shellOnly };
+}
+
+/** One byte per cell (1: filled), C order. */
+function unpack(grid: VoxelGrid): Uint8Array {
+  const total = grid.shape[0] * grid.shape[1] * grid.shape[2];
+  const cells = new Uint8Array(total);
+  const whole = total >> 3;
+  for (let byte = 0; byte < whole; byte++) {
+    const b = grid.bits[byte]!;
+    if (b === 0) continue;
+    const at = byte << 3;
+    for (let bit = 0; bit < 8; bit++) cells[at + bit] = (b >> (7 - bit)) & 1;
+  }
+  for (let bit = whole << 3; bit < total; bit++) cells[bit] = (grid.bits[bit >> 3]! >> (7 - (bit & 7))) & 1;
+  return cells;
 }
 
 /**

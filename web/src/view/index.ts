@@ -54,7 +54,7 @@ export interface ViewHandle {
   readonly quality: Quality;
   /** Distance mode: the region of the plane drawn stronger (Python's "face", "e12", …, "v3"), or null. */
   distanceRegion(): string | null;
-  /** Solid mode: how many voxels are drawn (one InstancedMesh). */
+  /** Solid mode: how many voxels are drawn (whole or by their faces). */
   voxelCount(): number;
   /** Triangles the voxels cost (12 a box, 2 a face of a shell). */
   voxelTriangles(): number;

@@ -1,20 +1,17 @@
 // Solid mode's drawing: the mesh Python holds (translucent faces and their edges), every crossing
 // of the line P + αr with it, numbered in α order (entering and leaving in two colours, those
-// behind P faint), and the voxel grid as one InstancedMesh.
+// behind P faint), and the voxel grid as one geometry of squares.
 import {
   Box3,
-  BoxGeometry,
   BufferAttribute,
   BufferGeometry,
   DoubleSide,
   EdgesGeometry,
   Group,
-  InstancedMesh,
   Line,
   LineBasicMaterial,
   LineDashedMaterial,
   LineSegments,
-  Matrix4,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
@@ -25,22 +22,14 @@ import {
   WireframeGeometry,
 } from "three";
 import type { CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
-import {
-  cutFaces,
-  FACE_STEPS,
-  shellFaces,
-  voxelLayers,
-  type CrossingsAnswer,
-  type MeshClosestAnswer,
-  type MeshData,
-  type ShellFaces,
-  type VoxelGrid,
-  type VoxelLayers,
-} from "../state/solid";
+import { cutFaces, type CrossingsAnswer, type MeshClosestAnswer, type MeshData, type VoxelGrid } from "../state/solid";
 import { DrawCopier } from "./draw-copy";
 import { makeLabel } from "./labels";
 import type { Stage } from "./stage";
 import { themed } from "./theme";
+import type { VoxelBuilt, VoxelCounts } from "./voxel-build";
+import { VoxelBuilder } from "./voxel-builder";
+import { squareArrays, squareGeometry } from "./voxel-geometry";
 
 /** Meshes up to this many faces show every triangle's edges; larger ones only their creases. */
 const ALL_EDGES_UP_TO = 4000;
@@ -83,12 +72,14 @@ export class SolidView {
     new MeshBasicMaterial({ transparent: true, opacity: 0.18, side: DoubleSide, depthWrite: false }),
     { color: "voxel" },
   );
-  private voxels: InstancedMesh | null = null;
-  private layers: VoxelLayers | null = null;
-  /** A grid drawn as its shell: the faces a viewer can see (else every cell is a box). */
-  private shell: ShellFaces | null = null;
-  private cap: InstancedMesh | null = null;
+  private readonly voxelBuilder = new VoxelBuilder();
+  private voxels: Mesh | null = null;
+  /** How many squares and cells lie below each layer: every cell's six, or a full grid's shell. */
+  private voxelCounts: VoxelCounts | null = null;
+  private wantedSlice: number | null = null;
+  private cap: Mesh | null = null;
   private drawnCells = 0;
+  private drawnSquares = 0;
   private slicePlane: Mesh | null = null;
   private shownSlice: number | null | undefined = undefined;
   private shownMesh: MeshData | null = null;
@@ -254,38 +245,52 @@ export class SolidView {
   }
 
   /**
-   * Draws the filled cells of `grid` as one InstancedMesh ordered by z layer, so a slice below
-   * layer `slice` (null: none) only changes how many instances are drawn. Each cell is a box;
-   * a grid too full for that is drawn as its shell, face by face, and a cut through it gets the
-   * faces it uncovers, with a translucent plane where it cuts.
+   * Draws the filled cells of `grid` as one geometry of squares ordered by z layer, so a slice
+   * below layer `slice` (null: none) only changes how much of it is drawn. Each cell is a box; a
+   * grid too full for that is drawn as its shell, and a cut through it gets the faces it
+   * uncovers, with a translucent plane where it cuts. A new grid's squares are built in a worker
+   * and drawn when they arrive.
    */
   setVoxels(grid: VoxelGrid | null, slice: number | null = null): void {
+    this.wantedSlice = slice;
     if (grid !== this.shownGrid) {
       this.shownGrid = grid;
       this.removeVoxels();
-      if (grid && grid.filled > 0) {
-        this.layers = voxelLayers(grid, this.options.cellLimit);
-        this.shell = this.layers.shellOnly ? shellFaces(grid) : null;
-        this.voxels = this.shell
-          ? this.faceInstances(grid, this.shell.faces, "voxels")
-          : this.boxInstances(grid, this.layers.cells, "voxels");
-        this.group.add(this.voxels);
-      }
-      this.shownSlice = undefined;
+      this.voxelBuilder.cancel();
+      if (grid && grid.filled > 0)
+        this.voxelBuilder.request(grid, this.options.cellLimit, VOXEL_FILL, (built) => this.showVoxels(grid, built));
+      return;
     }
-    if (slice === this.shownSlice) return;
+    this.showSlice();
+  }
+
+  private showVoxels(grid: VoxelGrid, { counts, arrays }: VoxelBuilt): void {
+    if (grid !== this.shownGrid) return;
+    this.voxels = this.squares(grid, squareGeometry(grid, arrays), "voxels");
+    this.voxelCounts = counts;
+    this.group.add(this.voxels);
+    this.showSlice();
+    this.options.redraw();
+  }
+
+  private showSlice(): void {
+    const grid = this.shownGrid;
+    const counts = this.voxelCounts;
+    const slice = this.wantedSlice;
+    if (!grid || !this.voxels || !counts || slice === this.shownSlice) return;
     this.shownSlice = slice;
     this.dropCap();
-    if (!grid || !this.voxels || !this.layers) return;
     const nz = grid.shape[2];
     const k = slice ?? nz;
-    this.voxels.count = (this.shell ?? this.layers).start[k]!;
-    this.drawnCells = this.layers.start[k]!;
+    this.drawnSquares = counts.start[k]!;
+    this.drawnCells = counts.cells[k]!;
+    this.voxels.geometry.setDrawRange(0, 6 * this.drawnSquares);
     if (slice === null) return;
-    if (this.shell && k > 0) {
+    if (counts.shellOnly && k > 0) {
       const cut = cutFaces(grid, k);
-      this.cap = this.faceInstances(grid, cut.faces, "voxel-cap");
+      this.cap = this.squares(grid, squareGeometry(grid, squareArrays(grid, cut.faces, VOXEL_FILL)), "voxel-cap");
       this.drawnCells += cut.newCells;
+      this.drawnSquares += cut.faces.length / 4;
       this.group.add(this.cap);
     }
     const [lo, hi] = grid.bounds;
@@ -296,39 +301,10 @@ export class SolidView {
     this.group.add(plane);
   }
 
-  private boxInstances(grid: VoxelGrid, cells: Int32Array, name: string): InstancedMesh {
-    const size = cellSize(grid);
-    const box = new BoxGeometry(size[0] * VOXEL_FILL, size[1] * VOXEL_FILL, size[2] * VOXEL_FILL);
-    const mesh = new InstancedMesh(box, this.voxelMaterial, cells.length / 3);
+  private squares(grid: VoxelGrid, geometry: BufferGeometry, name: string): Mesh {
+    const mesh = new Mesh(geometry, this.voxelMaterial);
     mesh.name = name;
-    const m = new Matrix4();
-    const centre = new Vector3();
-    for (let n = 0; n < cells.length / 3; n++) {
-      m.setPosition(cellCentre(grid, size, cells[3 * n]!, cells[3 * n + 1]!, cells[3 * n + 2]!, centre));
-      mesh.setMatrixAt(n, m);
-    }
-    mesh.instanceMatrix.needsUpdate = true;
-    return mesh;
-  }
-
-  /** One unit square per face, turned to face out and placed where its cell's box face is. */
-  private faceInstances(grid: VoxelGrid, faces: Int32Array, name: string): InstancedMesh {
-    const size = cellSize(grid);
-    const mesh = new InstancedMesh(new PlaneGeometry(1, 1), this.voxelMaterial, faces.length / 4);
-    mesh.name = name;
-    const bases = FACE_STEPS.map((step) => faceBasis(step, size));
-    const m = new Matrix4();
-    const centre = new Vector3();
-    const offset = new Vector3();
-    for (let n = 0; n < faces.length / 4; n++) {
-      const d = faces[4 * n + 3]!;
-      const step = FACE_STEPS[d]!;
-      cellCentre(grid, size, faces[4 * n]!, faces[4 * n + 1]!, faces[4 * n + 2]!, centre);
-      offset.set(step[0] * size[0], step[1] * size[1], step[2] * size[2]).multiplyScalar(VOXEL_FILL / 2);
-      m.copy(bases[d]!).setPosition(centre.add(offset));
-      mesh.setMatrixAt(n, m);
-    }
-    mesh.instanceMatrix.needsUpdate = true;
+    mesh.position.fromArray(grid.bounds[0]);
     return mesh;
   }
 
@@ -337,19 +313,17 @@ export class SolidView {
     if (this.voxels) {
       this.group.remove(this.voxels);
       this.voxels.geometry.dispose();
-      this.voxels.dispose();
     }
     this.voxels = null;
-    this.layers = null;
-    this.shell = null;
-    this.drawnCells = 0;
+    this.voxelCounts = null;
+    this.shownSlice = undefined;
+    this.drawnCells = this.drawnSquares = 0;
   }
 
   private dropCap(): void {
     if (this.cap) {
       this.group.remove(this.cap);
       this.cap.geometry.dispose();
-      this.cap.dispose();
     }
     if (this.slicePlane) {
       this.group.remove(this.slicePlane);
@@ -381,8 +355,7 @@ export class SolidView {
 
   /** How many triangles the voxels cost the rasteriser (a box has 12, a face 2). */
   get voxelTriangles(): number {
-    if (!this.voxels) return 0;
-    return this.shell ? 2 * (this.voxels.count + (this.cap?.count ?? 0)) : 12 * this.voxels.count;
+    return 2 * this.drawnSquares;
   }
 
   layout(stage: Stage): void {
@@ -397,36 +370,10 @@ export class SolidView {
     this.note.remove();
     this.setCrossings(null, false);
     this.setVoxels(null);
+    this.voxelBuilder.dispose();
     this.markGeometry.dispose();
     this.closestMark.geometry.dispose();
     this.closestLine.geometry.dispose();
     this.closestLabel.element.remove();
   }
-}
-
-type Vec = readonly [number, number, number];
-
-function cellSize(grid: VoxelGrid): [number, number, number] {
-  const [lo, hi] = grid.bounds;
-  return [0, 1, 2].map((a) => (hi[a]! - lo[a]!) / grid.shape[a]!) as [number, number, number];
-}
-
-/** The centre of cell (i, j, k), written into `into` (hundreds of thousands per grid). */
-function cellCentre(grid: VoxelGrid, size: Vec, i: number, j: number, k: number, into: Vector3): Vector3 {
-  const lo = grid.bounds[0];
-  return into.set(lo[0] + (i + 0.5) * size[0], lo[1] + (j + 0.5) * size[1], lo[2] + (k + 0.5) * size[2]);
-}
-
-/**
- * The square's turn and size for a face along `step`: its normal (local z) along the step, its
- * sides along the other two axes, in the order that keeps the front side outward.
- */
-function faceBasis(step: Vec, size: Vec): Matrix4 {
-  const axis = step.findIndex((x) => x !== 0);
-  const sign = step[axis]!;
-  const [b, c] = [(axis + 1) % 3, (axis + 2) % 3];
-  // e_b × e_c = e_axis: swapping the sides turns the front the other way.
-  const [x, y] = sign > 0 ? [b, c] : [c, b];
-  const unit = (a: number, length: number) => new Vector3().setComponent(a, length);
-  return new Matrix4().makeBasis(unit(x, size[x]! * VOXEL_FILL), unit(y, size[y]! * VOXEL_FILL), unit(axis, sign));
 }
