@@ -31,16 +31,17 @@ export async function benchSolid(page, url) {
     });
     closestMs.push(await page.evaluate(() => window.__raytri.store.solid.value.closest.seconds * 1000));
   }
-  await page.getByText("Voxelize", { exact: true }).first().click();
-  const voxels = {};
-  for (const n of [128, 256]) voxels[n] = await voxelize(page, n);
-
   await page.evaluate(() => {
     window.__longest = 0;
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) window.__longest = Math.max(window.__longest, e.duration);
     }).observe({ type: "longtask" });
   });
+  await page.getByText("Voxelize", { exact: true }).first().click();
+  const voxels = {};
+  for (const n of [128, 256]) voxels[n] = await voxelize(page, n);
+
+  await page.evaluate(() => (window.__longest = 0));
   // Served and picked in the page (setInputFiles would itself freeze the page while it decodes 50 MB).
   await page.route("**/__sphere.stl", (route) => route.fulfill({ body: BIG, contentType: "model/stl" }));
   const start = Date.now();
@@ -67,6 +68,7 @@ export async function benchSolid(page, url) {
   );
   const drawnMs = Date.now() - start;
   const drawnFaces = await page.evaluate(() => window.__raytri.view.solidDrawnFaces());
+  const openLongest = await page.evaluate(() => window.__longest);
   const big = await voxelize(page, 64);
   return {
     bunny_crossings_ms: Number(median(crossingsMs).toFixed(2)),
@@ -75,17 +77,19 @@ export async function benchSolid(page, url) {
     voxelize_128_python_ms: voxels[128].python,
     voxelize_256_ms: voxels[256].wall,
     voxelize_256_python_ms: voxels[256].python,
+    voxelize_256_longest_task_ms: voxels[256].longest,
     stl_1m_open_ms: openMs,
     stl_1m_drawn_ms: drawnMs,
     stl_1m_drawn_faces: drawnFaces,
     stl_1m_voxelize_64_ms: big.wall,
-    stl_1m_longest_task_ms: Math.round(await page.evaluate(() => window.__longest)),
+    stl_1m_longest_task_ms: Math.round(Math.max(openLongest, big.longest)),
   };
 }
 
-/** Click → grid on screen at n³, and Python's share. */
+/** Click → grid on screen at n³, Python's share, and the longest main-thread task meanwhile. */
 async function voxelize(page, n) {
   await page.getByTestId("voxel-n").fill(String(n));
+  await page.evaluate(() => (window.__longest = 0));
   const t = Date.now();
   await page.getByTestId("voxelize").click();
   await page.waitForFunction(
@@ -93,8 +97,12 @@ async function voxelize(page, n) {
     n,
     { timeout: 300_000 },
   );
+  // On screen: the squares are built in a worker and drawn when they arrive.
+  await page.waitForFunction(() => window.__raytri.view.voxelTriangles() > 0, undefined, { timeout: 300_000 });
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => setTimeout(done))));
   const python = Number(await page.getByTestId("voxel-status").getAttribute("data-ms"));
-  return { wall: Date.now() - t, python: Math.round(python) };
+  const longest = Math.round(await page.evaluate(() => window.__longest));
+  return { wall: Date.now() - t, python: Math.round(python), longest };
 }
 
 /** The table rows (name, value, what) for these figures. */
@@ -117,6 +125,11 @@ export function solidRows(f) {
       `the bunny at 128³: click → grid on screen (Python ${f.voxelize_128_python_ms} ms of it)`,
     ],
     ["voxelize_256_ms", f.voxelize_256_ms, `the same at 256³ (Python ${f.voxelize_256_python_ms} ms)`],
+    [
+      "voxelize_256_longest_task_ms",
+      f.voxelize_256_longest_task_ms,
+      "the longest main-thread task meanwhile (a drag waits this long at worst)",
+    ],
     ["stl_1m_open_ms", f.stl_1m_open_ms, `a ${big}-triangle binary STL: picker → mesh read by Python`],
     [
       "stl_1m_drawn_ms",
