@@ -284,7 +284,7 @@ class Scene:
             known = None
             for value, (W1, W2) in zip(values, self.weights, strict=True):
                 crude = largest * scale * (sum(W1) + tol.UNIT * sum(W2)) * tol.SAFETY**2
-                here = np.abs(value, out=work) > crude
+                here = tol.magnitude(value, out=work) > crude
                 known = here if known is None else np.logical_and(known, here, out=known)
             check = np.flatnonzero(~known) if not known.all() else ()
         else:
@@ -299,7 +299,7 @@ class Scene:
         if self.tiny or not self.g_settled:
             by_float = np.zeros(n_rays, dtype=bool)
         elif smallest * scale < tol.TINY:
-            size = np.abs(columns) * scale
+            size = tol.magnitude(columns) * scale
             tiny = (size < tol.TINY) & (size > 0)
             by_float = known & ~(tiny[0] | tiny[1] | tiny[2])
         inverse = 1 / d
@@ -420,7 +420,7 @@ def _rows(name: str, value: object) -> tuple[np.ndarray, np.ndarray, tuple[float
         columns[axis] = rows[:, axis]
     if not len(rows):
         return rows, columns, (0.0, 0.0)
-    size = np.abs(columns)
+    size = tol.magnitude(columns)
     largest, smallest = float(size.max()), float(size.min())
     if not np.isfinite(largest):
         raise ValueError(f"{name} must be an (N, 3) array of finite numbers")

@@ -57,6 +57,9 @@ TINY = 2.0**-290
 #: Covers the rounding of the bound's own evaluation (see the module docstring).
 SAFETY = 1 + 2.0**-40
 
+# Every bit of a float64 but its sign.
+_MAGNITUDE_BITS = np.int64(0x7FFF_FFFF_FFFF_FFFF)
+
 
 def gamma(k: int) -> float:
     """Return γ_k = k u / (1 − k u), the bound on the relative error of k roundings."""
@@ -170,6 +173,33 @@ def bound(x: Vec, ex: Vec, c: Vec, ec: Vec) -> float:
     W1, W2 = weights(c, ec)
     size = (abs(x[0]), abs(x[1]), abs(x[2]))
     return (dot(size, W1) + dot(ex, W2)) * SAFETY
+
+
+def magnitude(x: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """|x| for a float64 array: the bits of ``numpy.abs(x)``, by clearing the sign bit.
+
+    Pyodide's numpy takes about six times as long for ``numpy.abs`` on float64 as for a
+    product; one integer AND costs less than a product. Other dtypes go to ``numpy.abs``.
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        The values (NaN stays NaN, −0.0 becomes 0.0, as with ``numpy.abs``).
+    out : numpy.ndarray or None
+        A float64 array of x's shape to write into.
+
+    Examples
+    --------
+    >>> magnitude(np.array([-1.5, -0.0, 2.0])).tolist()
+    [1.5, 0.0, 2.0]
+    """
+    x = np.asarray(x)
+    if x.dtype != np.float64 or (out is not None and out.dtype != np.float64):
+        return np.abs(x, out=out)
+    bits = np.bitwise_and(
+        x.view(np.int64), _MAGNITUDE_BITS, out=None if out is None else out.view(np.int64)
+    )
+    return out if out is not None else bits.view(np.float64)
 
 
 def settled(value, bound):

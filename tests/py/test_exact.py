@@ -190,3 +190,26 @@ def test_the_fan_uses_the_same_rule_per_ray(P, v1, v2, v3, R):
         status, _, behind = exact.verdict(P, r, v1, v2, v3)
         assert bool(many.inside[i]) == (status == "inside")
         assert bool(many.behind[i]) == behind
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(allow_nan=True, allow_infinity=True, width=64), min_size=1, max_size=40))
+def test_magnitude_is_numpy_abs_bit_for_bit(values):
+    """The sign-bit magnitude the bounds use gives the very bits of numpy.abs, NaN and −0 too."""
+    from raytri.tolerance import magnitude
+
+    x = np.array(values, dtype=np.float64)
+    want = np.abs(x).view(np.int64)
+    assert np.array_equal(magnitude(x).view(np.int64), want)
+    out = np.empty_like(x)
+    assert magnitude(x, out=out) is out
+    assert np.array_equal(out.view(np.int64), want)
+    strided = np.repeat(x, 2)[::2]  # a view that is not contiguous
+    assert np.array_equal(magnitude(strided).view(np.int64), want)
+
+
+def test_magnitude_leaves_other_dtypes_to_numpy():
+    from raytri.tolerance import magnitude
+
+    assert magnitude(np.array([-3, 4])).tolist() == [3, 4]
+    assert magnitude(np.array([-3.5], dtype=np.float32)).dtype == np.float32
