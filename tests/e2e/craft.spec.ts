@@ -234,6 +234,49 @@ test("n's label hides when n points straight at the viewer", async ({ page }) =>
   await expect.poll(shown).toBe(false);
 });
 
+test("the first frame draws the handles alone; the rest of the scene follows by itself", async ({ page }) => {
+  // The shader programs each render draws with (a render is one synchronous task of draw calls).
+  await page.addInitScript(() => {
+    const renders: number[] = [];
+    const gl = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+    let bound: unknown = null;
+    let used: Set<unknown> | null = null;
+    const useProgram = gl.useProgram!;
+    gl.useProgram = function (this: unknown, program: unknown) {
+      bound = program;
+      return useProgram.call(this, program);
+    };
+    for (const name of ["drawElements", "drawArrays", "drawElementsInstanced", "drawArraysInstanced"]) {
+      const draw = gl[name]!;
+      gl[name] = function (this: unknown, ...args: unknown[]) {
+        if (!used) {
+          used = new Set();
+          queueMicrotask(() => {
+            renders.push(used!.size);
+            used = null;
+          });
+        }
+        used.add(bound);
+        return draw.apply(this, args);
+      };
+    }
+    Object.assign(window, { __programsPerRender: renders });
+  });
+  await openApp(page);
+  const renders = () =>
+    page.evaluate(() => (window as unknown as { __programsPerRender: number[] }).__programsPerRender);
+  const view = "(window.__raytri.view)";
+  // On a software renderer every new kind of material costs its first frame ~0.1 s.
+  expect((await renders())[0]).toBe(1);
+  await expect.poll(() => page.evaluate(`${view}.waitingGroups()`), { timeout: 30_000 }).toBe(0);
+  const before = (await renders()).length;
+  await page.evaluate(`${view}.capture()`);
+  const all = await renders();
+  expect(all.length).toBeGreaterThan(before);
+  // Triangle, edges, arrow heads, handles, the ray, the grid, the plane, its grid lines and dots, the drops, the crossing.
+  expect(all.at(-1)).toBeGreaterThanOrEqual(8);
+});
+
 test.describe("on a phone", () => {
   test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
 

@@ -33,6 +33,7 @@ import { AxesView } from "./axes";
 import { PlaneView, type PlaneGeometry } from "./plane";
 import { LabelLayout } from "./label-layout";
 import { createDepthToggle } from "./depth-toggle";
+import { stageDrawing } from "./staged-drawing";
 
 export interface ViewHandle {
   /** "3d": three.js; "flat": the SVG drawing shown where WebGL is missing (view/flat). */
@@ -58,6 +59,8 @@ export interface ViewHandle {
   voxelCount(): number;
   /** Triangles the voxels cost (12 a box, 2 a face of a shell). */
   voxelTriangles(): number;
+  /** Groups of the scene not drawn yet: the first frame draws the handles only. */
+  waitingGroups(): number;
   /** Solid mode: how many of the mesh's faces are drawn (a simplified copy stands in for a big mesh). */
   solidDrawnFaces(): number;
   /** Walkthrough: build p = v1 + u e12 + v e13 as arrows (the barycentric step). */
@@ -108,7 +111,8 @@ export function mountView(
   const axes = new AxesView();
   stage.scene.add(plane.group, axes.group);
   stage.scene.add(fan.group);
-  stage.scene.add(createGrid(), triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
+  const grid = createGrid();
+  stage.scene.add(grid, triangle.group, normal.group, ray.group, crossing.group, handles.group, guide.group);
   stage.scene.add(distance.group, regions.group);
   const solid = new SolidView({
     faceLimit: drawFaceLimit(stage.quality.software),
@@ -119,6 +123,22 @@ export function mountView(
   stage.scene.add(solid.group);
   const construction = new ConstructionView();
   stage.scene.add(construction.group);
+  // The first frame: the handles, which a drag needs; the rest follows a group at a time
+  // (small steps: each is a frame that waits for its programs on a software renderer). The
+  // fan, the solid and the construction are empty or hidden until their mode builds them.
+  const staged = stageDrawing(
+    stage,
+    [
+      [triangle.group],
+      [ray.group],
+      [grid, axes.group],
+      [plane.group],
+      [normal.group],
+      [crossing.group],
+      [regions.group, distance.group, guide.group],
+    ],
+    [handles.group],
+  );
   const answerShown = signal(true);
 
   // The plane's patch and the axes are rebuilt once per frame, not per pointer move: a drag
@@ -372,6 +392,7 @@ export function mountView(
     },
     voxelCount: () => solid.voxelCount,
     voxelTriangles: () => solid.voxelTriangles,
+    waitingGroups: () => staged.waiting,
     solidDrawnFaces: () => solid.drawnFaces,
     showConstruction(shown) {
       construction.setShown(shown);
@@ -397,11 +418,13 @@ export function mountView(
     },
     capture() {
       // Same frame as the read: the drawing buffer is cleared after a frame is composited.
+      staged.finish();
       flushPlane();
       stage.renderer.render(stage.scene, stage.camera);
       return { canvas: stage.canvas, root: stage.root };
     },
     dispose() {
+      staged.dispose();
       if (tween) cancelAnimationFrame(tween);
       removeLook();
       detachDrag();

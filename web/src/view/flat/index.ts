@@ -508,6 +508,7 @@ export function mountFlatView(
     capture: () => null,
     voxelCount: () => 0,
     voxelTriangles: () => 0,
+    waitingGroups: () => 0,
     solidDrawnFaces: () => 0,
     distanceRegion: () => null,
     drawnColor(name) {
