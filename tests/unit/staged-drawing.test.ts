@@ -5,6 +5,7 @@ import {
   BufferGeometry,
   Group,
   Line,
+  type Material,
   LineBasicMaterial,
   Mesh,
   MeshBasicMaterial,
@@ -30,7 +31,7 @@ function world() {
   const compiled: Object3D[] = [];
   let renders = 0;
   const target = {
-    renderer: { compile: (object: Object3D) => (compiled.push(object), new Set()) },
+    renderer: { compile: (object: Object3D) => (compiled.push(object), new Set<Material>()) },
     scene,
     camera,
     requestRender: () => renders++,
