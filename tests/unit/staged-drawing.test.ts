@@ -20,9 +20,6 @@ function world() {
   const camera = new PerspectiveCamera();
   const mesh = (name: string) => Object.assign(new Mesh(new BufferGeometry(), new MeshBasicMaterial()), { name });
   const handles = new Group().add(mesh("v1"));
-  const halo = mesh("halo");
-  halo.visible = false;
-  handles.add(halo);
   const triangle = new Group().add(mesh("face"), new Line(new BufferGeometry(), new LineBasicMaterial()));
   const label = Object.assign(new Object3D(), { name: "label" }); // as a CSS2DObject: nothing to draw
   triangle.add(label);
@@ -48,7 +45,6 @@ function world() {
     scene,
     camera,
     handles,
-    halo,
     triangle,
     label,
     plane,
@@ -64,13 +60,13 @@ function world() {
 describe("stageDrawing", () => {
   it("draws only what is not held at first, then one step per idle moment, each compiled first", async () => {
     const w = world();
-    const staged = stageDrawing(w.target, [[w.triangle], [w.plane]], [w.handles], w.wait);
+    const staged = stageDrawing(w.target, [[w.triangle], [w.plane]], w.wait);
     const [face, edge] = w.triangle.children;
     expect(w.seen(w.handles.children[0]!)).toBe(true);
     expect([face, edge, w.plane.children[0]].map((o) => w.seen(o!))).toEqual([false, false, false]);
     expect(face!.layers.isEnabled(WAITING_LAYER)).toBe(true);
     expect(w.seen(w.label)).toBe(true); // labels are HTML: nothing to compile
-    expect(staged.waiting).toBe(3);
+    expect(staged.waiting).toBe(2);
 
     await w.step();
     expect(w.compiled).toEqual([w.triangle]);
@@ -80,15 +76,14 @@ describe("stageDrawing", () => {
 
     await w.step();
     expect(w.seen(w.plane.children[0]!)).toBe(true);
-    await w.step(); // the warm-up: the handles' hidden halo gets its program before it is needed
-    expect(w.compiled).toEqual([w.triangle, w.plane, w.handles]);
+    expect(w.compiled).toEqual([w.triangle, w.plane]);
     expect(staged.waiting).toBe(0);
-    expect(w.renders()).toBe(3);
+    expect(w.renders()).toBe(2);
   });
 
   it("finish() shows everything at once and the schedule stops", async () => {
     const w = world();
-    const staged = stageDrawing(w.target, [[w.triangle], [w.plane]], [], w.wait);
+    const staged = stageDrawing(w.target, [[w.triangle], [w.plane]], w.wait);
     staged.finish();
     expect([...w.triangle.children, ...w.plane.children].filter((o) => o !== w.label).every(w.seen)).toBe(true);
     expect(staged.waiting).toBe(0);
@@ -101,7 +96,7 @@ describe("stageDrawing", () => {
     const w = world();
     const patch = w.plane.children[0]!;
     patch.layers.enable(2);
-    const staged = stageDrawing(w.target, [[w.plane]], [], w.wait);
+    const staged = stageDrawing(w.target, [[w.plane]], w.wait);
     const late = new Mesh(new BufferGeometry(), new MeshBasicMaterial());
     w.plane.add(late);
     expect(w.seen(late)).toBe(true);
@@ -113,7 +108,7 @@ describe("stageDrawing", () => {
 
   it("dispose() stops it where it is", async () => {
     const w = world();
-    const staged = stageDrawing(w.target, [[w.triangle], [w.plane]], [], w.wait);
+    const staged = stageDrawing(w.target, [[w.triangle], [w.plane]], w.wait);
     staged.dispose();
     await w.step();
     expect(w.compiled).toEqual([]);

@@ -123,22 +123,14 @@ export function mountView(
   stage.scene.add(solid.group);
   const construction = new ConstructionView();
   stage.scene.add(construction.group);
-  // The first frame: the handles, which a drag needs; the rest follows a group at a time
-  // (small steps: each is a frame that waits for its programs on a software renderer). The
-  // fan, the solid and the construction are empty or hidden until their mode builds them.
-  const staged = stageDrawing(
-    stage,
-    [
-      [triangle.group],
-      [ray.group],
-      [grid, axes.group],
-      [plane.group],
-      [normal.group],
-      [crossing.group],
-      [regions.group, distance.group, guide.group],
-    ],
-    [handles.group],
-  );
+  // The first frame: the handles, which a drag needs; the rest follows in two idle moments.
+  // Each is a full frame more, which a software renderer draws and reads back on the CPU, so
+  // there are few; groups hidden at first (the crossing, the regions, the guide) wait for
+  // nothing.
+  const staged = stageDrawing(stage, [
+    [triangle.group, ray.group],
+    [grid, axes.group, plane.group, normal.group],
+  ]);
   const answerShown = signal(true);
 
   // The plane's patch and the axes are rebuilt once per frame, not per pointer move: a drag

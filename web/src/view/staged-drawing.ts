@@ -1,16 +1,16 @@
 // The first frame draws only what a drag needs. Without a GPU, Chromium's WebGL (SwiftShader)
 // compiles shaders and their pipelines on the CPU, about 0.1 s for each kind of material, and a
 // frame waits for all of its own: the default scene's first frame used to wait 1.1–1.7 s for
-// ten. So the groups in `later` are kept off the first frame and come in one per idle moment,
-// each compiled with every material below it, hidden ones included, so that a marker which
-// appears later stalls no frame either. On a GPU they simply arrive a few frames later.
+// ten. So the groups in `later` are kept off the first frame and come in a step per idle moment,
+// each step compiled first with every material below it. On a GPU they simply arrive a few
+// frames later.
 import type { Camera, Object3D, Scene, WebGLRenderer } from "three";
 
 /** A layer the view's camera never sees: what waits for its turn is moved there. */
 export const WAITING_LAYER = 31;
 
 export interface StagedDrawing {
-  /** Steps not taken yet (groups of `later`, then the warm-up of `warm`). */
+  /** Steps of `later` not taken yet. */
   readonly waiting: number;
   /** Shows everything now (a capture must show the whole scene). */
   finish(): void;
@@ -40,14 +40,12 @@ export function afterFrameWhenIdle(): Promise<void> {
 
 /**
  * Holds every drawable object below each step of `later` back from the camera, then takes one
- * step per `wait()`: compile its groups, give the objects their layers back, ask for a frame. A
- * last step compiles `warm` (groups drawn from the start whose hidden parts have materials of
- * their own). Objects added to a group after this call are drawn at once, as usual.
+ * step per `wait()`: compile its groups, give the objects their layers back, ask for a frame.
+ * Objects added to a group after this call are drawn at once, as usual.
  */
 export function stageDrawing(
   target: StageTarget,
   later: readonly (readonly Object3D[])[],
-  warm: readonly Object3D[] = [],
   wait: () => Promise<void> = afterFrameWhenIdle,
 ): StagedDrawing {
   const steps = later.map((groups) => {
@@ -60,7 +58,6 @@ export function stageDrawing(
       });
     return { groups, held };
   });
-  if (warm.length) steps.push({ groups: warm, held: [] });
   let next = 0;
   let stopped = false;
 
