@@ -196,10 +196,10 @@ def magnitude(x: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     x = np.asarray(x)
     if x.dtype != np.float64 or (out is not None and out.dtype != np.float64):
         return np.abs(x, out=out)
-    bits = np.bitwise_and(
-        x.view(np.int64), _MAGNITUDE_BITS, out=None if out is None else out.view(np.int64)
-    )
-    return out if out is not None else bits.view(np.float64)
+    if out is None:
+        return np.bitwise_and(x.view(np.int64), _MAGNITUDE_BITS).view(np.float64)
+    np.bitwise_and(x.view(np.int64), _MAGNITUDE_BITS, out=out.view(np.int64))
+    return out
 
 
 def settled(value, bound):
